@@ -1,0 +1,7 @@
+# Modules, dependencies pointing one way (design.md):
+# core <- time, geodesy <- attitude <- calibration <- trial <- CLI; io, report beside, under trial.
+add_subdirectory(core)
+add_subdirectory(time)
+add_subdirectory(geodesy)
+add_subdirectory(attitude)
+add_subdirectory(io)

@@ -1,0 +1,3 @@
+attcal_module(attitude
+  SOURCES conventions.cpp
+  DEPS attcal::core Eigen3::Eigen)

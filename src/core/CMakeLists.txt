@@ -1,0 +1,1 @@
+attcal_module(core SOURCES error.cpp)

@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/time/time.hpp"
+
+#include <cassert>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace attcal {
+namespace {
+
+namespace chr = std::chrono;
+
+// Days from 1970-01-01 to the GPS epoch 1980-01-06.
+constexpr std::int64_t kGpsEpochDaysSinceUnix =
+    chr::sys_days{chr::year{1980} / chr::January / 6}.time_since_epoch().count();
+
+std::int64_t days_from_civil(int y, int m, int d) {
+  const chr::sys_days days{chr::year{y} / chr::month{static_cast<unsigned>(m)} /
+                           chr::day{static_cast<unsigned>(d)}};
+  return days.time_since_epoch().count() - kGpsEpochDaysSinceUnix;
+}
+
+std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+  std::int64_t q = a / b;
+  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
+}
+
+bool parse_int(std::string_view s, int& out) {
+  if (s.empty()) return false;
+  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc{} && p == s.data() + s.size();
+}
+
+}  // namespace
+
+std::string_view to_string(TimeScale scale) { return scale == TimeScale::gpst ? "gpst" : "utc"; }
+
+Time Time::from_calendar(const CalendarTime& c, TimeScale scale) {
+  const std::int64_t days = days_from_civil(c.year, c.month, c.day);
+  const std::int64_t whole = static_cast<std::int64_t>(std::floor(c.second));
+  const auto frac_ns = static_cast<std::int64_t>(std::llround((c.second - static_cast<double>(whole)) * 1e9));
+  const std::int64_t ns = days * kNsPerDay +
+                          ((c.hour * 60LL + c.minute) * 60LL + whole) * kNsPerSecond + frac_ns;
+  return Time(ns, scale);
+}
+
+Time Time::from_gps_week_tow(int week, double tow_s) {
+  const auto tow_ns = static_cast<std::int64_t>(std::llround(tow_s * 1e9));
+  return Time(static_cast<std::int64_t>(week) * 7 * kNsPerDay + tow_ns, TimeScale::gpst);
+}
+
+std::int64_t Time::day_number() const { return floor_div(ns_, kNsPerDay); }
+
+std::int64_t Time::ns_of_day() const { return ns_ - day_number() * kNsPerDay; }
+
+CalendarTime Time::calendar() const {
+  const chr::sys_days days{chr::days{day_number() + kGpsEpochDaysSinceUnix}};
+  const chr::year_month_day ymd{days};
+  const std::int64_t in_day = ns_of_day();
+  const std::int64_t sec = in_day / kNsPerSecond;
+  CalendarTime c;
+  c.year = static_cast<int>(ymd.year());
+  c.month = static_cast<int>(static_cast<unsigned>(ymd.month()));
+  c.day = static_cast<int>(static_cast<unsigned>(ymd.day()));
+  c.hour = static_cast<int>(sec / 3600);
+  c.minute = static_cast<int>((sec / 60) % 60);
+  c.second = static_cast<double>(sec % 60) + static_cast<double>(in_day % kNsPerSecond) * 1e-9;
+  return c;
+}
+
+Time Time::plus_seconds(double s) const {
+  return Time(ns_ + static_cast<std::int64_t>(std::llround(s * 1e9)), scale_);
+}
+
+double seconds_between(const Time& a, const Time& b) {
+  assert(a.scale() == b.scale() && "times on different scales: convert first");
+  return static_cast<double>(a.ns() - b.ns()) * 1e-9;
+}
+
+bool earlier(const Time& a, const Time& b) {
+  assert(a.scale() == b.scale() && "times on different scales: convert first");
+  return a.ns() < b.ns();
+}
+
+std::string format_iso(const Time& t, int decimals) {
+  if (decimals < 0) decimals = 0;
+  if (decimals > 9) decimals = 9;
+  std::int64_t unit = 1;
+  for (int i = decimals; i < 9; ++i) unit *= 10;
+  // Round to the requested decimals first, so 59.9996 s never prints as 60.000.
+  const std::int64_t rounded = floor_div(t.ns() + unit / 2, unit) * unit;
+  const Time r(rounded, t.scale());
+  const CalendarTime c = r.calendar();
+  const std::int64_t frac = r.ns_of_day() % Time::kNsPerSecond / unit;
+  char buf[64];
+  int n = std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d", c.year, c.month, c.day,
+                        c.hour, c.minute, static_cast<int>(c.second));
+  if (decimals > 0) {
+    std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ".%0*lld", decimals,
+                  static_cast<long long>(frac));
+  }
+  return buf;
+}
+
+bool parse_iso(std::string_view s, TimeScale scale, Time& out) {
+  if (!s.empty() && (s.back() == 'Z' || s.back() == 'z')) s.remove_suffix(1);
+  if (s.size() < 10 || s[4] != '-' || s[7] != '-') return false;
+  CalendarTime c;
+  if (!parse_int(s.substr(0, 4), c.year) || !parse_int(s.substr(5, 2), c.month) ||
+      !parse_int(s.substr(8, 2), c.day)) {
+    return false;
+  }
+  if (c.month < 1 || c.month > 12 || c.day < 1 || c.day > 31) return false;
+  if (!chr::year_month_day{chr::year{c.year} / chr::month{static_cast<unsigned>(c.month)} /
+                           chr::day{static_cast<unsigned>(c.day)}}
+           .ok()) {
+    return false;
+  }
+  if (s.size() > 10) {
+    if ((s[10] != 'T' && s[10] != ' ') || s.size() < 19 || s[13] != ':' || s[16] != ':') return false;
+    if (!parse_int(s.substr(11, 2), c.hour) || !parse_int(s.substr(14, 2), c.minute)) return false;
+    int whole = 0;
+    if (!parse_int(s.substr(17, 2), whole)) return false;
+    if (c.hour > 23 || c.minute > 59 || whole > 60) return false;
+    std::int64_t frac_ns = 0;
+    if (s.size() > 19) {
+      if (s[19] != '.' || s.size() == 20) return false;
+      std::int64_t scale_ns = Time::kNsPerSecond;
+      for (std::size_t i = 20; i < s.size(); ++i) {
+        const char ch = s[i];
+        if (ch < '0' || ch > '9') return false;
+        scale_ns /= 10;
+        frac_ns += (ch - '0') * scale_ns;  // digits beyond the nanosecond add 0
+      }
+    }
+    c.second = 0.0;
+    Time t = Time::from_calendar(c, scale);
+    out = Time(t.ns() + whole * Time::kNsPerSecond + frac_ns, scale);
+    return true;
+  }
+  out = Time::from_calendar(c, scale);
+  return true;
+}
+
+}  // namespace attcal

@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real data and format vectors are read by path from the shared folder beside the project.
+set(ATTCAL_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared folder with formats and real data")
+
+add_library(attcal_test_support INTERFACE)
+target_include_directories(attcal_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(attcal_test_support INTERFACE
+  ATTCAL_SHARED_DIR="${ATTCAL_SHARED_DIR}"
+  ATTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(attcal_test_support INTERFACE GTest::gmock GTest::gtest_main attcal_build_flags)
+
+# attcal_test(NAME SOURCES ... LIBS ...): one test program, its tests registered with CTest.
+function(attcal_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE attcal_test_support ${ARG_LIBS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+attcal_test(core_test SOURCES core/angle_test.cpp core/error_test.cpp LIBS attcal::core)
+attcal_test(time_test SOURCES time/time_test.cpp time/leap_seconds_test.cpp LIBS attcal::time)
+attcal_test(geodesy_test SOURCES geodesy/geodetic_test.cpp geodesy/local_level_test.cpp
+            LIBS attcal::geodesy GeographicLib::GeographicLib)
+attcal_test(attitude_test SOURCES attitude/conventions_test.cpp LIBS attcal::attitude)
+attcal_test(io_test SOURCES io/nmea_sentence_test.cpp LIBS attcal::io)

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/time/time.hpp"
+
+#include <gtest/gtest.h>
+
+namespace attcal {
+namespace {
+
+TEST(Time, GpsEpochIsZero) {
+  const Time t = Time::from_calendar({1980, 1, 6, 0, 0, 0.0}, TimeScale::gpst);
+  EXPECT_EQ(t.ns(), 0);
+}
+
+TEST(Time, WeekAndTimeOfWeekMatchCalendar) {
+  // RTKLIB header: "2015/12/14 17:24:57.0 GPST (week1875 149097.0s)".
+  const Time a = Time::from_gps_week_tow(1875, 149097.0);
+  const Time b = Time::from_calendar({2015, 12, 14, 17, 24, 57.0}, TimeScale::gpst);
+  EXPECT_EQ(a, b);
+  // "2026/06/07 17:00:18.0 GPST (week2422  61218.0s)".
+  EXPECT_EQ(Time::from_gps_week_tow(2422, 61218.0), Time::from_calendar({2026, 6, 7, 17, 0, 18.0}, TimeScale::gpst));
+}
+
+TEST(Time, CalendarRoundTripAcrossYearsAndLeapDays) {
+  for (const CalendarTime c : {CalendarTime{2000, 2, 29, 23, 59, 59.125}, CalendarTime{1999, 12, 31, 0, 0, 0.5},
+                               CalendarTime{2024, 12, 31, 12, 30, 1.0}, CalendarTime{1980, 1, 1, 0, 0, 0.0}}) {
+    const CalendarTime r = Time::from_calendar(c, TimeScale::utc).calendar();
+    EXPECT_EQ(r.year, c.year);
+    EXPECT_EQ(r.month, c.month);
+    EXPECT_EQ(r.day, c.day);
+    EXPECT_EQ(r.hour, c.hour);
+    EXPECT_EQ(r.minute, c.minute);
+    EXPECT_DOUBLE_EQ(r.second, c.second);
+  }
+}
+
+TEST(Time, BeforeTheEpochFloorsToThePreviousDay) {
+  const Time t = Time::from_calendar({1980, 1, 5, 23, 0, 0.0}, TimeScale::gpst);
+  EXPECT_EQ(t.day_number(), -1);
+  EXPECT_EQ(t.ns_of_day(), 23LL * 3600 * Time::kNsPerSecond);
+}
+
+TEST(Time, FormatsIsoWithRoundingIntoTheNextMinute) {
+  const Time t = Time::from_calendar({2014, 8, 1, 0, 0, 59.9996}, TimeScale::utc);
+  EXPECT_EQ(format_iso(t, 3), "2014-08-01T00:01:00.000");
+  EXPECT_EQ(format_iso(t, 4), "2014-08-01T00:00:59.9996");
+  EXPECT_EQ(format_iso(t, 0), "2014-08-01T00:01:00");
+}
+
+TEST(Time, ParsesIsoWithAnyDecimals) {
+  Time t;
+  ASSERT_TRUE(parse_iso("2014-08-01T00:00:00.814000Z", TimeScale::utc, t));
+  EXPECT_EQ(t.ns_of_day(), 814'000'000);
+  ASSERT_TRUE(parse_iso("2018-12-06T23:59:59.0117Z", TimeScale::utc, t));
+  EXPECT_EQ(t.ns_of_day(), (86399LL) * Time::kNsPerSecond + 11'700'000);
+  ASSERT_TRUE(parse_iso("2017-11-10 01:00:06.739", TimeScale::utc, t));
+  EXPECT_EQ(format_iso(t), "2017-11-10T01:00:06.739");
+  ASSERT_TRUE(parse_iso("2020-02-29", TimeScale::gpst, t));
+  EXPECT_EQ(t.ns_of_day(), 0);
+}
+
+TEST(Time, RejectsMalformedIso) {
+  Time t;
+  for (const char* s : {"", "2014-13-01", "2014-02-30", "2014-08-01T25:00:00", "2014-08-01T00:00:00.",
+                        "2014-08-01T00:00:00.1x", "2014/08/01", "2014-08-01T00:00"}) {
+    EXPECT_FALSE(parse_iso(s, TimeScale::utc, t)) << s;
+  }
+}
+
+TEST(Time, DifferenceAndShift) {
+  const Time a = Time::from_calendar({2020, 1, 1, 0, 0, 0.0}, TimeScale::gpst);
+  const Time b = a.plus_seconds(-0.25);
+  EXPECT_DOUBLE_EQ(seconds_between(a, b), 0.25);
+  EXPECT_TRUE(earlier(b, a));
+}
+
+}  // namespace
+}  // namespace attcal
