@@ -1,3 +1,3 @@
 attcal_module(attitude
   SOURCES conventions.cpp
-  DEPS attcal::core Eigen3::Eigen)
+  DEPS attcal::core attcal::time Eigen3::Eigen)

@@ -1,1 +1,1 @@
-attcal_module(core SOURCES error.cpp)
+attcal_module(core SOURCES error.cpp tally.cpp)

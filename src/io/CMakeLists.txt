@@ -1,3 +1,7 @@
 attcal_module(io
-  SOURCES nmea_sentence.cpp
-  DEPS attcal::core attcal::time attcal::geodesy Eigen3::Eigen)
+  SOURCES
+    nmea_sentence.cpp
+    position_record.cpp
+    # antenna-position readers
+    # attitude-sensor log readers
+  DEPS attcal::core attcal::time attcal::geodesy attcal::attitude Eigen3::Eigen)

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/core/tally.hpp"
+
+#include <gtest/gtest.h>
+
+namespace attcal {
+namespace {
+
+TEST(RejectionTally, CountsByReasonAndKeepsFirstLines) {
+  RejectionTally t;
+  for (std::size_t line = 1; line <= 25; ++line) t.add("bad checksum", line);
+  t.add("truncated");
+  EXPECT_EQ(t.total(), 26u);
+  EXPECT_EQ(t.count("bad checksum"), 25u);
+  EXPECT_EQ(t.count("truncated"), 1u);
+  EXPECT_EQ(t.count("nothing"), 0u);
+  const auto& r = t.reasons().at("bad checksum");
+  ASSERT_EQ(r.examples.size(), RejectionTally::kExamplesPerReason);
+  EXPECT_EQ(r.examples.front(), 1u);
+  EXPECT_TRUE(t.reasons().at("truncated").examples.empty());
+}
+
+TEST(RejectionTally, MergeAddsCounts) {
+  RejectionTally a, b;
+  a.add("x", 3);
+  b.add("x", 9);
+  b.add("y");
+  a.merge(b);
+  EXPECT_EQ(a.total(), 3u);
+  EXPECT_EQ(a.count("x"), 2u);
+  EXPECT_EQ(a.reasons().at("x").examples, (std::vector<std::size_t>{3, 9}));
+}
+
+}  // namespace
+}  // namespace attcal
