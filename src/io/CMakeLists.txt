@@ -2,6 +2,7 @@ attcal_module(io
   SOURCES
     nmea_sentence.cpp
     position_record.cpp
+    text_file.cpp
     # antenna-position readers
     # attitude-sensor log readers
   DEPS attcal::core attcal::time attcal::geodesy attcal::attitude Eigen3::Eigen)
