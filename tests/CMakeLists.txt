@@ -24,4 +24,4 @@ attcal_test(time_test SOURCES time/time_test.cpp time/leap_seconds_test.cpp LIBS
 attcal_test(geodesy_test SOURCES geodesy/geodetic_test.cpp geodesy/local_level_test.cpp
             LIBS attcal::geodesy GeographicLib::GeographicLib)
 attcal_test(attitude_test SOURCES attitude/conventions_test.cpp LIBS attcal::attitude)
-attcal_test(io_test SOURCES io/nmea_sentence_test.cpp io/text_file_test.cpp LIBS attcal::io)
+attcal_test(io_test SOURCES io/nmea_sentence_test.cpp io/text_file_test.cpp io/survey_test.cpp LIBS attcal::io)

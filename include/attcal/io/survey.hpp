@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// @file
+/// The survey file (TOML), read and validated in one place into a plain struct. design.md is
+/// the contract; docs/survey-file.md the reference. Relative paths are relative to the file and
+/// are resolved here. Unknown keys and wrong types are errors naming the file and line.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "attcal/io/position_record.hpp"
+#include "attcal/time/time.hpp"
+
+namespace attcal::io {
+
+struct SurveyAntenna {
+  std::string name;
+  /// Surveyed coordinates in the paper's BF frame (x starboard, y forward, z up), metres,
+  /// whatever frame the file states (converted here).
+  Eigen::Vector3d xyz_m = Eigen::Vector3d::Zero();
+  std::string positions;  ///< resolved path of the antenna's position file (gnss.format != rinex)
+  std::size_t line = 0;   ///< line of the antenna's table in the survey file
+};
+
+enum class GnssFormat { rtklib_pos, nmea, csv };
+
+/// How the per-antenna position covariances combine into the baselines' covariance.
+enum class BaselineCovariance {
+  correlated,   ///< C(l_i, l_j) = C_1 + [i = j] C_i: rigorous (method.md item 6)
+  independent,  ///< C(l_i, l_j) = [i = j] (C_1 + C_i): the paper's block-diagonal model
+};
+
+struct GnssSection {
+  GnssFormat format = GnssFormat::rtklib_pos;
+  /// Worst accepted solution: fixed only, or fixed and float.
+  PositionQuality min_quality = PositionQuality::fixed;
+  /// Antennas' epochs closer than this are one epoch, seconds.
+  double max_time_offset_s = 0.005;
+  BaselineCovariance covariance = BaselineCovariance::correlated;
+  /// Variance floor for solutions that print 0 (RTKLIB), metres.
+  double sigma_floor_m = 0.001;
+  /// UTC date for NMEA files without ZDA.
+  std::optional<CalendarTime> date;
+};
+
+struct AdjustmentSection {
+  double significance = 0.05;          ///< global chi-square test
+  double outlier_significance = 0.001; ///< data snooping, per antenna
+  int max_iterations = 10;
+  /// Re-solve without an antenna that data snooping rejects (n >= 4).
+  bool exclude_outliers = true;
+};
+
+enum class SensorLogFormat { nmea, tss1, csv };
+enum class SensorRoll { euler, tss };
+enum class SensorTimeSource { automatic, sentence, logger };
+
+struct SensorSection {
+  std::string file;  ///< resolved path
+  SensorLogFormat format = SensorLogFormat::nmea;
+  TimeScale time_scale = TimeScale::utc;
+  SensorTimeSource time_source = SensorTimeSource::automatic;
+  double latency_s = 0.0;  ///< known latency, subtracted from the sensor's stamps
+  double max_gap_s = 0.2;  ///< no interpolation across larger gaps
+  /// Manufacturer's accuracy (1 sigma? RMS as specified), arc seconds.
+  double nominal_heading_arcsec = 360.0;
+  double nominal_pitch_arcsec = 180.0;
+  double nominal_roll_arcsec = 180.0;
+  bool flip_heading = false, flip_pitch = false, flip_roll = false;
+  double heading_offset_deg = 0.0;  ///< added to the sensor's heading
+  SensorRoll roll_definition = SensorRoll::euler;
+  std::optional<CalendarTime> date;  ///< UTC date for time-of-day sentences without a logger tag
+};
+
+struct Survey {
+  std::string path;  ///< the survey file as given
+  std::string dir;   ///< its folder, for relative paths
+  double sigma_m = 0.005;  ///< survey precision of each BF coordinate (1 sigma), metres
+  std::vector<SurveyAntenna> antennas;  ///< antenna 1 first: the BF origin
+  GnssSection gnss;
+  AdjustmentSection adjustment;
+  std::optional<SensorSection> sensor;
+  std::string output_dir;  ///< resolved; empty when the file has none
+};
+
+/// Reads and validates a survey file. Throws InputError "file:line: what" on any problem.
+Survey read_survey(const std::string& path);
+
+/// Parses survey text; `path` names it in errors and anchors relative paths.
+Survey parse_survey(std::string_view text, const std::string& path);
+
+}  // namespace attcal::io

@@ -1,0 +1,261 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/io/survey.hpp"
+
+#include <filesystem>
+#include <initializer_list>
+#include <toml++/toml.h>
+
+#include "attcal/core/error.hpp"
+#include "attcal/io/text_file.hpp"
+
+namespace attcal::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Reads one TOML table, rejecting keys it was not asked about and values of the wrong type,
+/// always naming the file and line.
+class TableReader {
+ public:
+  TableReader(const toml::table& table, std::string name, const std::string& file)
+      : table_(table), name_(std::move(name)), file_(file) {}
+
+  /// Every key of the table must be one of these.
+  void allow(std::initializer_list<std::string_view> keys) const {
+    for (const auto& [key, node] : table_) {
+      bool known = false;
+      for (std::string_view k : keys) known = known || key.str() == k;
+      if (!known) {
+        throw InputError(file_, line(node), "unknown key '" + std::string(key.str()) + "' in " + where());
+      }
+    }
+  }
+
+  bool has(std::string_view key) const { return table_.contains(key); }
+
+  std::optional<std::string> string(std::string_view key) const {
+    const toml::node* n = table_.get(key);
+    if (!n) return std::nullopt;
+    if (!n->is_string()) fail(*n, key, "a string");
+    return n->as_string()->get();
+  }
+
+  std::optional<double> number(std::string_view key) const {
+    const toml::node* n = table_.get(key);
+    if (!n) return std::nullopt;
+    if (n->is_floating_point()) return n->as_floating_point()->get();
+    if (n->is_integer()) return static_cast<double>(n->as_integer()->get());
+    fail(*n, key, "a number");
+  }
+
+  std::optional<bool> boolean(std::string_view key) const {
+    const toml::node* n = table_.get(key);
+    if (!n) return std::nullopt;
+    if (!n->is_boolean()) fail(*n, key, "true or false");
+    return n->as_boolean()->get();
+  }
+
+  std::optional<TableReader> table(std::string_view key) const {
+    const toml::node* n = table_.get(key);
+    if (!n) return std::nullopt;
+    if (!n->is_table()) fail(*n, key, "a table");
+    return TableReader(*n->as_table(), name_.empty() ? std::string(key) : name_ + "." + std::string(key), file_);
+  }
+
+  const toml::array* array(std::string_view key) const {
+    const toml::node* n = table_.get(key);
+    if (!n) return nullptr;
+    if (!n->is_array()) fail(*n, key, "an array");
+    return n->as_array();
+  }
+
+  /// A number that must satisfy lo <= v <= hi (or lo < v when open_low).
+  double checked(std::string_view key, double fallback, double lo, double hi, bool open_low = false) const {
+    const auto v = number(key);
+    if (!v) return fallback;
+    if (!(open_low ? *v > lo : *v >= lo) || !(*v <= hi)) {
+      throw InputError(file_, line(*table_.get(key)),
+                       where() + "." + std::string(key) + " = " + std::to_string(*v) + " is out of range");
+    }
+    return *v;
+  }
+
+  /// One of the allowed words.
+  template <class Enum>
+  Enum choice(std::string_view key, Enum fallback, std::initializer_list<std::pair<std::string_view, Enum>> words) const {
+    const auto s = string(key);
+    if (!s) return fallback;
+    std::string list;
+    for (const auto& [w, e] : words) {
+      if (*s == w) return e;
+      list += (list.empty() ? "" : ", ") + std::string(w);
+    }
+    throw InputError(file_, line(*table_.get(key)),
+                     where() + "." + std::string(key) + " = \"" + *s + "\" is not one of: " + list);
+  }
+
+  std::size_t line_of(std::string_view key) const { return line(*table_.get(key)); }
+  std::size_t line() const { return table_.source().begin.line; }
+  std::string where() const { return name_.empty() ? "the top level" : "[" + name_ + "]"; }
+  const std::string& file() const { return file_; }
+
+  [[noreturn]] void fail(const toml::node& n, std::string_view key, std::string_view expected) const {
+    throw InputError(file_, line(n), where() + "." + std::string(key) + " must be " + std::string(expected));
+  }
+
+ private:
+  static std::size_t line(const toml::node& n) { return n.source().begin.line; }
+
+  const toml::table& table_;
+  std::string name_;
+  const std::string& file_;
+};
+
+std::string resolve(const std::string& dir, const std::string& p) {
+  const fs::path path(p);
+  return path.is_absolute() || dir.empty() ? p : (fs::path(dir) / path).lexically_normal().string();
+}
+
+CalendarTime parse_date(const TableReader& t, std::string_view key) {
+  const std::string s = *t.string(key);
+  Time parsed;
+  if (s.size() != 10 || !parse_iso(s, TimeScale::utc, parsed)) {
+    throw InputError(t.file(), t.line_of(key), t.where() + "." + std::string(key) + " must be a date YYYY-MM-DD");
+  }
+  return parsed.calendar();
+}
+
+Eigen::Vector3d read_xyz(const TableReader& t) {
+  const toml::array* a = t.array("xyz_m");
+  if (!a) throw InputError(t.file(), t.line(), t.where() + " needs xyz_m = [x, y, z]");
+  if (a->size() != 3) throw InputError(t.file(), t.line_of("xyz_m"), "xyz_m must have three numbers");
+  Eigen::Vector3d v;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const toml::node& n = (*a)[i];
+    if (n.is_floating_point()) {
+      v[static_cast<Eigen::Index>(i)] = n.as_floating_point()->get();
+    } else if (n.is_integer()) {
+      v[static_cast<Eigen::Index>(i)] = static_cast<double>(n.as_integer()->get());
+    } else {
+      throw InputError(t.file(), t.line_of("xyz_m"), "xyz_m must have three numbers");
+    }
+  }
+  return v;
+}
+
+void read_antennas(const TableReader& t, Survey& s) {
+  t.allow({"frame", "sigma_m", "antenna"});
+  enum class Frame { xstbd_yfwd_zup, xfwd_ystbd_zdown };
+  const Frame frame = t.choice("frame", Frame::xstbd_yfwd_zup,
+                               {{"xstbd-yfwd-zup", Frame::xstbd_yfwd_zup}, {"xfwd-ystbd-zdown", Frame::xfwd_ystbd_zdown}});
+  s.sigma_m = t.checked("sigma_m", s.sigma_m, 0.0, 1.0, true);
+  const toml::array* list = t.array("antenna");
+  if (!list) throw InputError(s.path, t.line(), "[antennas] has no [[antennas.antenna]] entries");
+  for (const toml::node& node : *list) {
+    if (!node.is_table()) throw InputError(s.path, node.source().begin.line, "[[antennas.antenna]] must be tables");
+    const TableReader a(*node.as_table(), "antennas.antenna", s.path);
+    a.allow({"name", "xyz_m", "positions"});
+    SurveyAntenna antenna;
+    antenna.line = a.line();
+    antenna.name = a.string("name").value_or("");
+    if (antenna.name.empty()) throw InputError(s.path, a.line(), "an antenna needs a name");
+    for (const SurveyAntenna& other : s.antennas) {
+      if (other.name == antenna.name) throw InputError(s.path, a.line(), "antenna name '" + antenna.name + "' used twice");
+    }
+    const Eigen::Vector3d xyz = read_xyz(a);
+    // x forward, y starboard, z down -> x starboard, y forward, z up.
+    antenna.xyz_m = frame == Frame::xstbd_yfwd_zup ? xyz : Eigen::Vector3d(xyz.y(), xyz.x(), -xyz.z());
+    const auto positions = a.string("positions");
+    if (!positions) throw InputError(s.path, a.line(), "antenna '" + antenna.name + "' needs positions = \"file\"");
+    antenna.positions = resolve(s.dir, *positions);
+    s.antennas.push_back(std::move(antenna));
+  }
+  if (s.antennas.size() < 3) {
+    throw InputError(s.path, t.line(), "at least three antennas are needed, the file names " +
+                                           std::to_string(s.antennas.size()));
+  }
+}
+
+void read_gnss(const TableReader& t, Survey& s) {
+  t.allow({"format", "min_quality", "max_time_offset_s", "covariance", "sigma_floor_m", "date"});
+  GnssSection& g = s.gnss;
+  g.format = t.choice("format", g.format,
+                      {{"rtklib-pos", GnssFormat::rtklib_pos}, {"nmea", GnssFormat::nmea}, {"csv", GnssFormat::csv}});
+  g.min_quality = t.choice("min_quality", g.min_quality,
+                           {{"fix", PositionQuality::fixed}, {"float", PositionQuality::floating}});
+  g.max_time_offset_s = t.checked("max_time_offset_s", g.max_time_offset_s, 0.0, 0.5);
+  g.covariance = t.choice("covariance", g.covariance,
+                          {{"correlated", BaselineCovariance::correlated}, {"independent", BaselineCovariance::independent}});
+  g.sigma_floor_m = t.checked("sigma_floor_m", g.sigma_floor_m, 0.0, 1.0, true);
+  if (t.has("date")) g.date = parse_date(t, "date");
+}
+
+void read_adjustment(const TableReader& t, Survey& s) {
+  t.allow({"significance", "outlier_significance", "max_iterations", "exclude_outliers"});
+  AdjustmentSection& a = s.adjustment;
+  a.significance = t.checked("significance", a.significance, 0.0, 0.5, true);
+  a.outlier_significance = t.checked("outlier_significance", a.outlier_significance, 0.0, 0.5, true);
+  a.max_iterations = static_cast<int>(t.checked("max_iterations", a.max_iterations, 1, 100));
+  a.exclude_outliers = t.boolean("exclude_outliers").value_or(a.exclude_outliers);
+}
+
+void read_sensor(const TableReader& t, Survey& s) {
+  t.allow({"file", "format", "time_scale", "time_source", "latency_s", "max_gap_s", "nominal_arcsec", "flip_heading",
+           "flip_pitch", "flip_roll", "heading_offset_deg", "roll_definition", "date"});
+  SensorSection x;
+  const auto file = t.string("file");
+  if (!file) throw InputError(s.path, t.line(), "[sensor] needs file = \"...\"");
+  x.file = resolve(s.dir, *file);
+  x.format = t.choice("format", x.format,
+                      {{"nmea", SensorLogFormat::nmea}, {"tss1", SensorLogFormat::tss1}, {"csv", SensorLogFormat::csv}});
+  x.time_scale = t.choice("time_scale", x.time_scale, {{"utc", TimeScale::utc}, {"gpst", TimeScale::gpst}});
+  x.time_source = t.choice("time_source", x.time_source,
+                           {{"auto", SensorTimeSource::automatic}, {"sentence", SensorTimeSource::sentence},
+                            {"logger", SensorTimeSource::logger}});
+  x.latency_s = t.checked("latency_s", x.latency_s, -10.0, 10.0);
+  x.max_gap_s = t.checked("max_gap_s", x.max_gap_s, 0.0, 60.0, true);
+  if (const auto nominal = t.table("nominal_arcsec")) {
+    nominal->allow({"heading", "pitch", "roll"});
+    x.nominal_heading_arcsec = nominal->checked("heading", x.nominal_heading_arcsec, 0.0, 1e6, true);
+    x.nominal_pitch_arcsec = nominal->checked("pitch", x.nominal_pitch_arcsec, 0.0, 1e6, true);
+    x.nominal_roll_arcsec = nominal->checked("roll", x.nominal_roll_arcsec, 0.0, 1e6, true);
+  }
+  x.flip_heading = t.boolean("flip_heading").value_or(false);
+  x.flip_pitch = t.boolean("flip_pitch").value_or(false);
+  x.flip_roll = t.boolean("flip_roll").value_or(false);
+  x.heading_offset_deg = t.checked("heading_offset_deg", 0.0, -360.0, 360.0);
+  x.roll_definition = t.choice("roll_definition", x.roll_definition, {{"euler", SensorRoll::euler}, {"tss", SensorRoll::tss}});
+  if (t.has("date")) x.date = parse_date(t, "date");
+  s.sensor = std::move(x);
+}
+
+}  // namespace
+
+Survey parse_survey(std::string_view text, const std::string& path) {
+  Survey s;
+  s.path = path;
+  s.dir = fs::path(path).parent_path().string();
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    throw InputError(path, e.source().begin.line, std::string(e.description()));
+  }
+  const TableReader top(root, "", path);
+  top.allow({"antennas", "gnss", "adjustment", "sensor", "output"});
+  const auto antennas = top.table("antennas");
+  if (!antennas) throw InputError(path, 0, "no [antennas] section");
+  read_antennas(*antennas, s);
+  if (const auto gnss = top.table("gnss")) read_gnss(*gnss, s);
+  if (const auto adjustment = top.table("adjustment")) read_adjustment(*adjustment, s);
+  if (const auto sensor = top.table("sensor")) read_sensor(*sensor, s);
+  if (const auto output = top.table("output")) {
+    output->allow({"dir"});
+    if (const auto d = output->string("dir")) s.output_dir = resolve(s.dir, *d);
+  }
+  return s;
+}
+
+Survey read_survey(const std::string& path) { return parse_survey(read_text_file(path), path); }
+
+}  // namespace attcal::io
