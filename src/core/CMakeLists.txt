@@ -1,1 +1,1 @@
-attcal_module(core SOURCES error.cpp tally.cpp)
+attcal_module(core SOURCES chi_square.cpp error.cpp tally.cpp)
