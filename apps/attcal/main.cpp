@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+// attcal: field check and calibration of a vessel's attitude sensor against multi-antenna GNSS.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <vector>
+
+#include "attcal/core/error.hpp"
+#include "command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"attcal: field check and calibration of vessel attitude sensors (MRU, gyrocompass, INS)\n"
+               "against heading, pitch and roll from three or more GNSS antennas."};
+  app.require_subcommand(1);
+  std::vector<std::pair<CLI::App*, attcal::cli::Runner>> verbs;
+  auto add = [&](attcal::cli::Runner (*adder)(CLI::App&)) {
+    const std::size_t before = app.get_subcommands({}).size();
+    attcal::cli::Runner run = adder(app);
+    verbs.emplace_back(app.get_subcommands({})[before], std::move(run));
+  };
+  add(&attcal::cli::add_attitude_command);
+  add(&attcal::cli::add_demo_command);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : attcal::cli::kExitBadInput;
+  }
+  try {
+    for (auto& [sub, run] : verbs) {
+      if (sub->parsed()) return run();
+    }
+  } catch (const attcal::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return attcal::cli::kExitBadInput;
+  }
+  return attcal::cli::kExitBadInput;
+}

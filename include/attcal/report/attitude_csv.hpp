@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// @file
+/// attitude.csv (design.md): one row per GNSS epoch,
+///   time_gpst,heading_deg,pitch_deg,roll_deg,sd_heading_arcsec,sd_pitch_arcsec,sd_roll_arcsec,
+///   sigma0,antennas,status
+/// time as YYYY-MM-DDThh:mm:ss.sss (GPST, no zone), marine angles in degrees (heading [0, 360)),
+/// a-priori standard deviations in arc seconds; rejected epochs have empty numbers and the
+/// reason as status.
+
+#include <span>
+#include <string>
+
+#include "attcal/attitude/epoch_attitude.hpp"
+
+namespace attcal::report {
+
+/// The whole file as text.
+std::string attitude_csv(std::span<const attitude::EpochAttitude> epochs);
+
+}  // namespace attcal::report

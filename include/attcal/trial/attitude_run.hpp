@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// @file
+/// A survey's positions -> attitude, end to end: read every antenna's position file, assemble
+/// epochs, solve each one. Every input line and epoch is used or counted with its reason.
+
+#include <string>
+#include <vector>
+
+#include "attcal/attitude/epoch_attitude.hpp"
+#include "attcal/core/tally.hpp"
+#include "attcal/io/position_record.hpp"
+#include "attcal/io/survey.hpp"
+#include "attcal/trial/solve_epoch.hpp"
+
+namespace attcal::trial {
+
+struct AttitudeRun {
+  AntennaGeometry geometry;
+  std::vector<io::PositionLog> positions;          ///< one per antenna, survey order
+  std::vector<RejectionTally> duplicate_records;   ///< per antenna: records in an epoch twice
+  std::vector<attitude::EpochAttitude> epochs;     ///< one per GNSS epoch, time order
+  RejectionTally rejected_epochs;                  ///< epochs without attitude, by reason
+  RejectionTally excluded_antennas;                ///< solved epochs that lost an antenna to data snooping
+  std::size_t solved = 0;
+  std::size_t global_test_failed = 0;              ///< solved epochs whose chi-square test failed
+};
+
+/// The estimator settings a survey asks for.
+SolveOptions solve_options(const io::Survey& survey);
+/// The antenna geometry of a survey.
+AntennaGeometry antenna_geometry(const io::Survey& survey);
+
+/// Reads the survey's position files (throws InputError for a file that cannot be read at all)
+/// and solves every epoch.
+AttitudeRun run_attitude(const io::Survey& survey);
+
+/// Solves epochs from position logs already read (one per antenna, survey order).
+AttitudeRun solve_attitude(std::vector<io::PositionLog> positions, const AntennaGeometry& geometry,
+                           const SolveOptions& options, double max_time_offset_s);
+
+}  // namespace attcal::trial

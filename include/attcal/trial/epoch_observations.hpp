@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// @file
+/// From one epoch's antenna positions to the estimator's observations (method.md "Frames"):
+/// the LL frame is built at antenna 1's position OF THIS EPOCH, l_i = R_ll(x_i - x_1), and the
+/// BF coordinates are taken relative to antenna 1, b_i = xyz_i - xyz_1.
+
+#include <Eigen/Core>
+#include <span>
+
+#include "attcal/attitude/observations.hpp"
+#include "attcal/io/position_record.hpp"
+#include "attcal/io/survey.hpp"
+
+namespace attcal::trial {
+
+/// Observations of the antennas `records` (records[0] is antenna 1) with surveyed BF
+/// coordinates `bf_m` (same order, metres, BF frame) and survey sigma `survey_sigma_m` per
+/// coordinate (independent between antennas).
+///
+/// Covariance of the l's: with per-antenna ECEF covariances C_i rotated into LL,
+/// correlated:   C(l_i, l_j) = C_1 + [i = j] C_i  (both baselines share antenna 1's error);
+/// independent: C(l_i, l_j) = [i = j] (C_1 + C_i)  (the paper's block-diagonal model).
+attitude::EpochObservations epoch_observations(std::span<const io::PositionRecord* const> records,
+                                               std::span<const Eigen::Vector3d> bf_m, double survey_sigma_m,
+                                               io::BaselineCovariance model);
+
+}  // namespace attcal::trial

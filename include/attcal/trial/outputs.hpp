@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// @file
+/// Writing a run's files into its output folder (created when missing).
+
+#include <string>
+
+#include "attcal/trial/attitude_run.hpp"
+
+namespace attcal::trial {
+
+/// Writes `text` to dir/name; throws InputError naming the path when it cannot.
+void write_output_file(const std::string& dir, const std::string& name, const std::string& text);
+
+/// attitude.csv and summary.json (epoch and position-line accounting) of an attitude run.
+void write_attitude_outputs(const AttitudeRun& run, const std::string& dir);
+
+}  // namespace attcal::trial

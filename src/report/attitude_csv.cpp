@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/report/attitude_csv.hpp"
+
+#include <fmt/format.h>
+
+#include <iterator>
+
+#include "attcal/core/angle.hpp"
+
+namespace attcal::report {
+
+std::string attitude_csv(std::span<const attitude::EpochAttitude> epochs) {
+  fmt::memory_buffer out;
+  fmt::format_to(std::back_inserter(out),
+                 "time_gpst,heading_deg,pitch_deg,roll_deg,sd_heading_arcsec,sd_pitch_arcsec,sd_roll_arcsec,"
+                 "sigma0,antennas,status\n");
+  for (const attitude::EpochAttitude& e : epochs) {
+    const std::string t = format_iso(e.time, 3);
+    if (!e.solved) {
+      fmt::format_to(std::back_inserter(out), "{},,,,,,,,{},{}\n", t, e.antennas, e.status);
+      continue;
+    }
+    fmt::format_to(std::back_inserter(out), "{},{:.7f},{:.7f},{:.7f},{:.2f},{:.2f},{:.2f},{:.3f},{},{}\n", t,
+                   wrap_360_deg(rad_to_deg(e.attitude.heading_rad)), rad_to_deg(e.attitude.pitch_rad),
+                   rad_to_deg(e.attitude.roll_rad), rad_to_arcsec(e.sd_rad[0]), rad_to_arcsec(e.sd_rad[1]),
+                   rad_to_arcsec(e.sd_rad[2]), e.sigma0, e.antennas,
+                   e.excluded_antenna.empty() ? e.status : e.status + " (" + e.excluded_antenna + " excluded)");
+  }
+  return fmt::to_string(out);
+}
+
+}  // namespace attcal::report

@@ -1,0 +1,9 @@
+attcal_module(trial
+  SOURCES
+    epoch_assembly.cpp
+    epoch_observations.cpp
+    solve_epoch.cpp
+    attitude_run.cpp
+    accounting.cpp
+    outputs.cpp
+  DEPS attcal::io attcal::report attcal::attitude attcal::geodesy attcal::time attcal::core)

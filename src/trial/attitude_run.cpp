@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/trial/attitude_run.hpp"
+
+#include "attcal/io/nmea_positions.hpp"
+#include "attcal/io/position_csv.hpp"
+#include "attcal/io/rtklib_pos.hpp"
+#include "attcal/trial/epoch_assembly.hpp"
+
+namespace attcal::trial {
+namespace {
+
+io::PositionLog read_positions(const std::string& path, const io::GnssSection& gnss) {
+  io::PositionReadOptions options;
+  options.sigma_floor_m = gnss.sigma_floor_m;
+  if (gnss.date) {
+    options.has_date = true;
+    options.year = gnss.date->year;
+    options.month = gnss.date->month;
+    options.day = gnss.date->day;
+  }
+  switch (gnss.format) {
+    case io::GnssFormat::rtklib_pos: return io::read_rtklib_pos(path, options);
+    case io::GnssFormat::nmea: return io::read_nmea_positions(path, options);
+    case io::GnssFormat::csv: return io::read_position_csv(path, options);
+  }
+  return {};
+}
+
+}  // namespace
+
+SolveOptions solve_options(const io::Survey& survey) {
+  SolveOptions o;
+  o.min_quality = survey.gnss.min_quality;
+  o.covariance = survey.gnss.covariance;
+  o.adjustment.significance = survey.adjustment.significance;
+  o.adjustment.outlier_significance = survey.adjustment.outlier_significance;
+  o.adjustment.max_iterations = survey.adjustment.max_iterations;
+  o.exclude_outliers = survey.adjustment.exclude_outliers;
+  return o;
+}
+
+AntennaGeometry antenna_geometry(const io::Survey& survey) {
+  AntennaGeometry g;
+  g.survey_sigma_m = survey.sigma_m;
+  for (const io::SurveyAntenna& a : survey.antennas) {
+    g.names.push_back(a.name);
+    g.bf_m.push_back(a.xyz_m);
+  }
+  return g;
+}
+
+AttitudeRun solve_attitude(std::vector<io::PositionLog> positions, const AntennaGeometry& geometry,
+                           const SolveOptions& options, double max_time_offset_s) {
+  AttitudeRun run;
+  run.geometry = geometry;
+  run.positions = std::move(positions);
+  AssembledEpochs assembled = assemble_epochs(run.positions, max_time_offset_s);
+  run.duplicate_records = std::move(assembled.duplicates);
+  run.epochs.reserve(assembled.epochs.size());
+  for (std::size_t i = 0; i < assembled.epochs.size(); ++i) {
+    attitude::EpochAttitude e = solve_epoch(assembled.epochs[i], geometry, options);
+    if (e.solved) {
+      ++run.solved;
+      if (!e.global_test_passed) ++run.global_test_failed;
+      if (!e.excluded_antenna.empty()) run.excluded_antennas.add(e.excluded_antenna, i + 1);
+    } else {
+      run.rejected_epochs.add(e.status, i + 1);
+    }
+    run.epochs.push_back(std::move(e));
+  }
+  return run;
+}
+
+AttitudeRun run_attitude(const io::Survey& survey) {
+  std::vector<io::PositionLog> logs;
+  for (const io::SurveyAntenna& a : survey.antennas) logs.push_back(read_positions(a.positions, survey.gnss));
+  return solve_attitude(std::move(logs), antenna_geometry(survey), solve_options(survey), survey.gnss.max_time_offset_s);
+}
+
+}  // namespace attcal::trial

@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/trial/solve_epoch.hpp"
+
+#include <cmath>
+
+#include "attcal/trial/epoch_observations.hpp"
+
+namespace attcal::trial {
+namespace {
+
+bool good_enough(const io::PositionRecord* r, io::PositionQuality min_quality) {
+  return r != nullptr && static_cast<int>(r->quality) <= static_cast<int>(min_quality);
+}
+
+attitude::EpochAttitude rejected(const GnssEpoch& epoch, std::string_view why, int antennas) {
+  attitude::EpochAttitude out;
+  out.time = epoch.time;
+  out.status = std::string(why);
+  out.antennas = antennas;
+  return out;
+}
+
+}  // namespace
+
+attitude::EpochAttitude solve_epoch(const GnssEpoch& epoch, const AntennaGeometry& geometry,
+                                    const SolveOptions& options) {
+  if (epoch.antenna[0] == nullptr) return rejected(epoch, kAntenna1Missing, 0);
+  if (!good_enough(epoch.antenna[0], options.min_quality)) return rejected(epoch, kAntenna1BelowQuality, 0);
+
+  std::vector<std::size_t> use;
+  for (std::size_t a = 0; a < epoch.antenna.size(); ++a) {
+    if (good_enough(epoch.antenna[a], options.min_quality)) use.push_back(a);
+  }
+  std::string excluded;
+  while (true) {
+    const int n = static_cast<int>(use.size());
+    if (n < 3) return rejected(epoch, kTooFewAntennas, n);
+    std::vector<const io::PositionRecord*> records;
+    std::vector<Eigen::Vector3d> bf;
+    for (std::size_t a : use) {
+      records.push_back(epoch.antenna[a]);
+      bf.push_back(geometry.bf_m[a]);
+    }
+    const attitude::GaussHelmertSolution s = attitude::solve_gauss_helmert(
+        epoch_observations(records, bf, geometry.survey_sigma_m, options.covariance), options.adjustment);
+    if (!s.ok()) return rejected(epoch, attitude::to_string(s.rejection), n);
+    if (s.termination != attitude::Termination::converged) return rejected(epoch, kNotConverged, n);
+    // Data snooping names antenna index k of `use` (0 = antenna 1, the origin): remove it and
+    // adjust again, once. Antenna 1 cannot be removed: it defines the frame.
+    const bool outlier = s.outlier && s.outlier->rejected;
+    if (options.exclude_outliers && outlier && s.outlier->antenna == 0) return rejected(epoch, kAntenna1Outlier, n);
+    if (options.exclude_outliers && outlier && excluded.empty() && n > 3) {
+      const auto k = static_cast<std::size_t>(s.outlier->antenna);
+      excluded = geometry.names[use[k]];
+      use.erase(use.begin() + static_cast<std::ptrdiff_t>(k));
+      continue;
+    }
+    attitude::EpochAttitude out;
+    out.time = epoch.time;
+    out.solved = true;
+    out.status = std::string(kStatusOk);
+    out.attitude = attitude::to_marine(s.angles);
+    out.sd_rad = s.covariance_rad2.diagonal().cwiseSqrt();
+    out.sigma0 = std::sqrt(s.variance_factor);
+    out.global_test_passed = s.global_test.passed;
+    out.antennas = n;
+    out.excluded_antenna = excluded;
+    return out;
+  }
+}
+
+}  // namespace attcal::trial
