@@ -20,10 +20,11 @@ std::string attitude_csv(std::span<const attitude::EpochAttitude> epochs) {
       fmt::format_to(std::back_inserter(out), "{},,,,,,,,{},{}\n", t, e.antennas, e.status);
       continue;
     }
+    const Eigen::Vector3d sd = e.sd_rad();
     fmt::format_to(std::back_inserter(out), "{},{:.7f},{:.7f},{:.7f},{:.2f},{:.2f},{:.2f},{:.3f},{},{}\n", t,
                    wrap_360_deg(rad_to_deg(e.attitude.heading_rad)), rad_to_deg(e.attitude.pitch_rad),
-                   rad_to_deg(e.attitude.roll_rad), rad_to_arcsec(e.sd_rad[0]), rad_to_arcsec(e.sd_rad[1]),
-                   rad_to_arcsec(e.sd_rad[2]), e.sigma0, e.antennas,
+                   rad_to_deg(e.attitude.roll_rad), rad_to_arcsec(sd[0]), rad_to_arcsec(sd[1]),
+                   rad_to_arcsec(sd[2]), e.sigma0, e.antennas,
                    e.excluded_antenna.empty() ? e.status : e.status + " (" + e.excluded_antenna + " excluded)");
   }
   return fmt::to_string(out);

@@ -60,7 +60,8 @@ attitude::EpochAttitude solve_epoch(const GnssEpoch& epoch, const AntennaGeometr
     out.solved = true;
     out.status = std::string(kStatusOk);
     out.attitude = attitude::to_marine(s.angles);
-    out.sd_rad = s.covariance_rad2.diagonal().cwiseSqrt();
+    const Eigen::Matrix3d turn_h = Eigen::Vector3d(-1.0, 1.0, 1.0).asDiagonal();
+    out.covariance_rad2 = turn_h * s.covariance_rad2 * turn_h;
     out.sigma0 = std::sqrt(s.variance_factor);
     out.global_test_passed = s.global_test.passed;
     out.antennas = n;
