@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// @file
+/// Alignment of an attitude sensor's samples (tens of Hz) to the GNSS attitude epochs (1-20 Hz):
+/// the sensor's attitude at each GNSS epoch time, interpolated between the two sensor samples
+/// that bracket it.
+///
+/// Time. Sensor stamps are first corrected for the sensor's latency: a sensor that stamps its
+/// samples latency_s late reports at stamp t what happened at t - latency_s, so the sample is
+/// placed at t - latency_s. Sensor and GNSS times must be on one scale (the caller converts the
+/// sensor's UTC stamps to GPST first, with to_gpst); mixing scales throws std::invalid_argument,
+/// in every build type, because the result would otherwise be silently shifted by the leap
+/// seconds (18 s since 2017).
+///
+/// Interpolation: per angle, between the bracketing samples a (time t_a) and b (time t_b), at
+/// the fraction f = (t - t_a) / (t_b - t_a) in [0, 1]:
+///   heading  h = wrap_[0, 2 pi)(h_a + f * wrap_(-pi, pi](h_b - h_a)),
+///            i.e. along the shorter way round, never the long way across north; a heading change
+///            of more than 180 deg between two consecutive samples cannot be told from the
+///            opposite turn and is taken the short way (at 33 Hz that would need > 5900 deg/s);
+///   pitch, roll  linear: x = x_a + f * (x_b - x_a).
+/// This was chosen over quaternion slerp because the comparison is made angle by angle: each
+/// angle's interpolation error is then bounded on its own by the classical linear-interpolation
+/// bound (t_b - t_a)^2 / 8 * max |x''| over the bracket (x'' the angle's second time derivative;
+/// for heading, of the unwrapped heading), a gyrocompass's heading-only samples are interpolated
+/// the same way, and a missing angle leaves the others usable. For motion within one 30 ms
+/// bracket the two methods differ by second-order terms of the same size as that bound.
+///
+/// Rules: an epoch is aligned only when bracketed by two consecutive sensor samples at most
+/// max_gap_s apart (an epoch at the time of a sample takes that sample, whatever the gaps around
+/// it); never extrapolated before the first or after the last sample; an angle absent (NaN) in
+/// either bracketing sample is NaN in the result. Every epoch not aligned, and every sensor
+/// sample not used, is counted under its reason (kSensorGap, ...).
+///
+/// Memory: SensorAligner keeps the current bracket (two samples) and the GNSS epochs still
+/// waiting for a later sensor sample; it grows with the number of GNSS epochs, never with the
+/// sensor's rate or the length of its log.
+
+#include <cstddef>
+#include <deque>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "attcal/attitude/sample.hpp"
+#include "attcal/core/tally.hpp"
+#include "attcal/time/time.hpp"
+
+namespace attcal::calibration {
+
+/// Reasons under which alignment counts epochs it could not align.
+inline constexpr std::string_view kSensorGap = "sensor gap";
+inline constexpr std::string_view kOutsideSensorSpan = "outside sensor span";
+inline constexpr std::string_view kEpochTimeNotIncreasing = "epoch time not increasing";
+/// Reason under which alignment counts sensor samples it skipped.
+inline constexpr std::string_view kTimeNotIncreasing = "time not increasing";
+
+struct AlignOptions {
+  /// Largest time (s) between two consecutive sensor samples across which an epoch is
+  /// interpolated; > 0. The survey file's sensor.max_gap_s.
+  double max_gap_s = 0.2;
+  /// The sensor's known latency (s), subtracted from its stamps; finite, either sign. The survey
+  /// file's sensor.latency_s.
+  double latency_s = 0.0;
+
+  /// True when every field is valid; otherwise false, with the reason in *why when given.
+  bool is_valid(std::string* why = nullptr) const;
+};
+
+/// The sensor's attitude interpolated at one GNSS epoch; marine convention (conventions.hpp),
+/// radians, NaN where the sensor did not give that angle.
+struct AlignedSample {
+  Time time;  ///< the GNSS epoch time
+  double heading_rad = std::numeric_limits<double>::quiet_NaN();  ///< clockwise from north, [0, 2 pi)
+  double pitch_rad = std::numeric_limits<double>::quiet_NaN();    ///< bow up
+  double roll_rad = std::numeric_limits<double>::quiet_NaN();     ///< starboard down
+};
+
+struct Alignment {
+  /// One entry per GNSS epoch, in the order given; nullopt where the epoch was not aligned.
+  std::vector<std::optional<AlignedSample>> at_epoch;
+  /// Epochs not aligned, by reason; examples are 1-based epoch numbers (index + 1).
+  RejectionTally epochs_unaligned;
+  /// Sensor samples skipped, by reason; examples are the samples' source lines.
+  RejectionTally samples_skipped;
+};
+
+/// Interpolation of two sensor samples at time t (the rule above), t_a <= t <= t_b and
+/// t_a < t_b, all on one scale; the samples' times are taken as given (latency already applied).
+AlignedSample interpolate(const attitude::AttitudeSample& a, const attitude::AttitudeSample& b, const Time& t);
+
+/// Streaming alignment. Feed the GNSS epoch times in order with add_epoch and the sensor samples
+/// in stamp order with push, interleaved in any way that adds each epoch before the SECOND sensor
+/// sample later than it is pushed (the aligner keeps one bracket only): adding all epochs first
+/// does, and so does merging the two streams by time (the sensor's by stamp - latency_s). Then
+/// call finish once.
+class SensorAligner {
+ public:
+  /// Throws InputError when the options are invalid.
+  explicit SensorAligner(const AlignOptions& options);
+
+  /// Registers the next GNSS epoch (time on the common scale) and returns its index in
+  /// Alignment::at_epoch. An epoch earlier than the previous one is counted under
+  /// kEpochTimeNotIncreasing. Throws std::invalid_argument when the epoch is on another scale
+  /// than what came before, or when the sensor stream has already moved past its bracket (the
+  /// feeding order above was broken).
+  std::size_t add_epoch(const Time& epoch);
+
+  /// Feeds the next sensor sample (stamp as logged; the latency is applied here). A sample not
+  /// later than the previous one, after the latency correction, is counted under
+  /// kTimeNotIncreasing and skipped. Throws std::invalid_argument when the sample is on another
+  /// scale than what came before.
+  void push(const attitude::AttitudeSample& sample);
+
+  /// Epochs registered and still waiting for a later sensor sample.
+  std::size_t pending() const { return pending_.size(); }
+
+  /// Ends the sensor stream: epochs still waiting lie after the last sample and are counted
+  /// under kOutsideSensorSpan. Returns the alignment and leaves the aligner empty.
+  Alignment finish();
+
+ private:
+  struct PendingEpoch {
+    std::size_t index;
+    Time time;
+  };
+
+  void check_scale(const Time& t);
+  // Aligns an epoch at or before the latest sample from the current bracket.
+  void resolve(std::size_t index, const Time& t);
+  void reject(std::size_t index, std::string_view reason);
+  bool gap_exceeds_limit(const Time& a, const Time& b) const;
+
+  AlignOptions options_;
+  std::optional<TimeScale> scale_;
+  std::optional<Time> first_sample_time_;
+  std::optional<attitude::AttitudeSample> previous_;  // earlier sample of the current bracket
+  std::optional<attitude::AttitudeSample> latest_;    // later sample of the current bracket
+  std::optional<Time> latest_epoch_;
+  std::deque<PendingEpoch> pending_;
+  Alignment result_;
+};
+
+/// The sensor's attitude at each GNSS epoch: a SensorAligner fed every epoch, then every sample.
+/// gnss_epochs in increasing time order, sensor in increasing stamp order (violations are
+/// counted, as above); both on one scale (std::invalid_argument otherwise). Throws InputError
+/// when the options are invalid.
+Alignment align(std::span<const Time> gnss_epochs, std::span<const attitude::AttitudeSample> sensor,
+                const AlignOptions& options);
+
+}  // namespace attcal::calibration
