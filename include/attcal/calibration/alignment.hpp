@@ -23,14 +23,15 @@
 /// angle's interpolation error is then bounded on its own by the classical linear-interpolation
 /// bound (t_b - t_a)^2 / 8 * max |x''| over the bracket (x'' the angle's second time derivative;
 /// for heading, of the unwrapped heading), a gyrocompass's heading-only samples are interpolated
-/// the same way, and a missing angle leaves the others usable. For motion within one 30 ms
-/// bracket the two methods differ by second-order terms of the same size as that bound.
+/// the same way, and a missing angle leaves the others usable. Over one 30 ms bracket the two
+/// methods differ only by terms of second order in the bracket's rotation, the order of the
+/// interpolation error itself.
 ///
 /// Rules: an epoch is aligned only when bracketed by two consecutive sensor samples at most
 /// max_gap_s apart (an epoch at the time of a sample takes that sample, whatever the gaps around
 /// it); never extrapolated before the first or after the last sample; an angle absent (NaN) in
 /// either bracketing sample is NaN in the result. Every epoch not aligned, and every sensor
-/// sample not used, is counted under its reason (kSensorGap, ...).
+/// sample skipped, is counted under its reason (kSensorGap, ...).
 ///
 /// Memory: SensorAligner keeps the current bracket (two samples) and the GNSS epochs still
 /// waiting for a later sensor sample; it grows with the number of GNSS epochs, never with the
