@@ -6,5 +6,16 @@ attcal_module(io
     survey.cpp
     # antenna-position readers
     # attitude-sensor log readers
+    sensor_convention.cpp
+    logger_tag.cpp
+    pashr.cpp
+    psxn.cpp
+    prdid.cpp
+    hdt.cpp
+    tss1.cpp
+    sensor_csv.cpp
+    sensor_line.cpp
+    sensor_log.cpp
+    sensor_correct.cpp
   DEPS attcal::core attcal::time attcal::geodesy attcal::attitude Eigen3::Eigen
   PRIVATE_DEPS tomlplusplus::tomlplusplus)

@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/io/sensor_log.hpp"
+
+#include "attcal/core/angle.hpp"
+#include "attcal/core/error.hpp"
+#include "attcal/io/text_file.hpp"
+#include "sensor_line.hpp"
+
+namespace attcal::io {
+namespace {
+
+using detail::OwnTime;
+using detail::RecordKind;
+using detail::SensorRecord;
+using detail::TaggedLine;
+
+constexpr std::int64_t kHalfDayNs = Time::kNsPerDay / 2;
+
+// Gives each sample its time per TimeSource; dates time-of-day sentences (sensor_log.hpp).
+class SampleClock {
+ public:
+  SampleClock(const SensorReadOptions& o, const std::string& source)
+      : source_(o.time_source), scale_(o.time_scale), has_date_(o.has_date) {
+    if (!has_date_) return;
+    const bool in_range = o.month >= 1 && o.month <= 12 && o.day >= 1 && o.day <= 31;
+    const Time t = Time::from_calendar({o.year, in_range ? o.month : 1, in_range ? o.day : 1, 0, 0, 0.0}, scale_);
+    const CalendarTime back = t.calendar();
+    if (!in_range || back.year != o.year || back.month != o.month || back.day != o.day) {
+      throw InputError(source, 0, "invalid sensor date " + std::to_string(o.year) + "-" + std::to_string(o.month) +
+                                      "-" + std::to_string(o.day));
+    }
+    day_ = t.day_number();
+  }
+
+  // The sample's time, or the reason there is none.
+  std::string_view resolve(const SensorRecord& r, const TaggedLine& tagged, Time& out) {
+    if (r.own_time == OwnTime::full) {  // the CSV: its own time is the only one
+      out = r.time;
+      return {};
+    }
+    const bool own = r.own_time == OwnTime::time_of_day;
+    if (source_ == TimeSource::logger || (source_ == TimeSource::automatic && !own)) {
+      if (!tagged.has_tag) return "no time";
+      out = tagged.tag;
+      return {};
+    }
+    if (!own) return "no time";
+    if (tagged.has_tag) {
+      // The day that puts the time of day within 12 h of the tag: a tag just after midnight
+      // dates a sentence of 23:59:59.9 to the day before.
+      std::int64_t ns = tagged.tag.day_number() * Time::kNsPerDay + r.time_of_day_ns;
+      const std::int64_t d = ns - tagged.tag.ns();
+      if (d > kHalfDayNs) ns -= Time::kNsPerDay;
+      if (d < -kHalfDayNs) ns += Time::kNsPerDay;
+      out = Time(ns, scale_);
+      return {};
+    }
+    if (!has_date_) return "no date";
+    if (started_ && r.time_of_day_ns < last_time_of_day_ns_ - kHalfDayNs) ++day_;  // midnight
+    started_ = true;
+    last_time_of_day_ns_ = r.time_of_day_ns;
+    out = Time(day_ * Time::kNsPerDay + r.time_of_day_ns, scale_);
+    return {};
+  }
+
+ private:
+  TimeSource source_;
+  TimeScale scale_;
+  bool has_date_;
+  std::int64_t day_ = 0;  // day number of untagged time-of-day sentences
+  std::int64_t last_time_of_day_ns_ = 0;
+  bool started_ = false;
+};
+
+// The latest $PSXN,20, and whether a sample has used it yet (it counts as used once one has).
+struct QualityState {
+  bool heading_void = false;
+  bool roll_pitch_void = false;
+  std::size_t line = 0;
+  bool used = true;
+
+  void replace(const SensorRecord& r, std::size_t line_number, SensorLog& log) {
+    finish(log);
+    heading_void = r.heading_void;
+    roll_pitch_void = r.roll_pitch_void;
+    line = line_number;
+    used = false;
+  }
+  void use(SensorLog& log) {
+    if (used) return;
+    used = true;
+    ++log.lines_used;
+  }
+  void finish(SensorLog& log) {
+    if (!used) log.rejected.add("quality without attitude", line);
+    used = true;
+  }
+};
+
+}  // namespace
+
+SensorLog parse_sensor_log(std::string_view text, const std::string& source, const SensorReadOptions& options) {
+  SensorLog log;
+  log.source = source;
+  log.format = options.format;
+  detail::SensorLineDecoder decoder(options, source);
+  SampleClock clock(options, source);
+  QualityState quality;
+  LineCursor cursor(text);
+  std::string_view line;
+  TaggedLine tagged;
+  SensorRecord r;
+  while (cursor.next(line)) {
+    ++log.lines_read;
+    const std::size_t n = cursor.number();
+    decoder.decode(line, n, tagged, r);
+    if (!r.reject.empty()) {
+      log.rejected.add(r.reject, n);
+      continue;
+    }
+    if (r.kind == RecordKind::layout) {
+      ++log.lines_used;
+      continue;
+    }
+    if (r.kind == RecordKind::quality) {
+      quality.replace(r, n, log);
+      continue;
+    }
+    attitude::AttitudeSample s;
+    if (const std::string_view why = clock.resolve(r, tagged, s.time); !why.empty()) {
+      log.rejected.add(why, n);
+      continue;
+    }
+    AttitudeAngles reading{deg_to_rad(r.heading_deg), deg_to_rad(r.pitch_deg), deg_to_rad(r.roll_deg)};
+    bool voided = false;
+    if (r.takes_quality && quality.heading_void && !std::isnan(reading.heading_rad)) {
+      reading.heading_rad = std::numeric_limits<double>::quiet_NaN();
+      voided = true;
+    }
+    if (r.takes_quality && quality.roll_pitch_void && (!std::isnan(reading.pitch_rad) || !std::isnan(reading.roll_rad))) {
+      reading.pitch_rad = reading.roll_rad = std::numeric_limits<double>::quiet_NaN();
+      voided = true;
+    }
+    const AttitudeAngles marine = apply_sensor_convention(reading, options.convention);
+    if (!std::isnan(reading.roll_rad) && std::isnan(marine.roll_rad)) {
+      log.rejected.add("TSS roll not convertible", n);
+      continue;
+    }
+    if (std::isnan(marine.heading_rad) && std::isnan(marine.pitch_rad) && std::isnan(marine.roll_rad)) {
+      log.rejected.add("voided by quality", n);
+      continue;
+    }
+    s.heading_rad = marine.heading_rad;
+    s.pitch_rad = marine.pitch_rad;
+    s.roll_rad = marine.roll_rad;
+    s.line = n;
+    log.samples.push_back(s);
+    ++log.lines_used;
+    if (!r.checksum_present) ++log.unchecked;
+    if (voided) ++log.angles_voided;
+    if (r.takes_quality) quality.use(log);
+  }
+  quality.finish(log);
+  return log;
+}
+
+SensorLog read_sensor_log(const std::string& path, const SensorReadOptions& options) {
+  return parse_sensor_log(read_text_file(path), path, options);
+}
+
+}  // namespace attcal::io
