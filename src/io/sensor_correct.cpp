@@ -56,14 +56,12 @@ std::string format_like(const NumberStyle& st, double value) {
   return out;
 }
 
-// TSS1 angle: sign column (' ' or '-') and four digits of hundredths; false when it cannot fit.
-bool format_tss1(double value_deg, std::string& out) {
+// TSS1 angle, |value| <= 90 deg: sign column (' ' or '-') and four digits of hundredths.
+std::string format_tss1(double value_deg) {
   const long hundredths = std::lround(value_deg * 100.0);
-  if (std::labs(hundredths) > 9999) return false;
-  char buf[8];
+  char buf[24];
   std::snprintf(buf, sizeof buf, "%c%04ld", hundredths < 0 ? '-' : ' ', std::labs(hundredths));
-  out = buf;
-  return true;
+  return buf;
 }
 
 struct Edit {
@@ -113,11 +111,13 @@ class LineCorrector {
     e.len = old_text.size();
     if (format_ == SensorFormat::tss1) {
       if (std::lround(new_deg * 100.0) == std::lround(old_deg * 100.0)) return true;
-      if (!format_tss1(new_deg, e.text)) return false;
+      if (std::abs(new_deg) > 90.0) return false;  // the reader would reject it
+      e.text = format_tss1(new_deg);
     } else {
       const NumberStyle st = style_of(old_text);
       double v = round_to(new_deg, st.decimals);
       if (heading && v >= 360.0) v -= 360.0;
+      if (!heading && std::abs(v) > 90.0) return false;  // the reader would reject it
       if (v == round_to(old_deg, st.decimals)) return true;
       e.text = format_like(st, v);
     }

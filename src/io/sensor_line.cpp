@@ -38,6 +38,8 @@ void SensorLineDecoder::decode_nmea(std::string_view sentence, SensorRecord& r) 
     decode_pashr(sentence_, r);
   } else if (type == "PRDID") {
     decode_prdid(sentence_, r);
+  } else if (type == "PHTRO" || type == "PHOCT") {
+    r.reject = "unsupported attitude sentence";  // iXblue: FORMATS.md §2.6, not read yet
   } else {
     r.reject = kNotAttitude;
   }

@@ -115,12 +115,15 @@ TEST(SensorCorrect, Tss1StaysFixedWidthAndSettlingRecordsAreCorrectedToo) {
   EXPECT_EQ(out, "MRU 2013/07/23 20:00:02.077 POSMV :090048  0013F 0033 -0015\r\n:053C22  0000f 0054 -0613\n");
 }
 
-TEST(SensorCorrect, Tss1OverflowIsLeftUnchangedAndCounted) {
+TEST(SensorCorrect, AngleBeyondTheReadersRangeIsLeftUnchangedAndCounted) {
   SensorReadOptions o;
   o.format = SensorFormat::tss1;
   CorrectionCounts counts;
   const std::string text = ":000000  0000F 8999  0000\n";
   EXPECT_EQ(correct_sensor_log(text, o, {0.0, 0.0, deg_to_rad(20.0)}, &counts), text);
+  EXPECT_EQ(counts.uncorrectable, 1u);
+  const std::string psxn = nmea("PSXN,23,0.30,89.50,298.57,0.13") + "\n";
+  EXPECT_EQ(correct_sensor_log(psxn, {}, {0.0, deg_to_rad(1.0), 0.0}, &counts), psxn);
   EXPECT_EQ(counts.uncorrectable, 1u);
 }
 

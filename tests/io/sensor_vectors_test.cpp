@@ -89,6 +89,14 @@ TEST(SensorVectors, Psxn) {
   EXPECT_EQ(log.angles_voided, 0u);
 }
 
+TEST(SensorVectors, OtherPsxnMessagesAreNotAttitude) {
+  const SensorLog log = parse_sensor_log(with_logger_tags(testing::nmea("PSXN,21,1") + "\n" +
+                                                          testing::nmea("PSXN,24,0.1,0.2,0.3,0.4") + "\n"),
+                                         "psxn", {});
+  EXPECT_LINES_ACCOUNTED(log);
+  EXPECT_EQ(log.rejected.count("not an attitude sentence"), 2u);
+}
+
 TEST(SensorVectors, Prdid) {
   const SensorLog log = parse_sensor_log(with_logger_tags(example_vectors("prdid.txt")), "prdid.txt", {});
   EXPECT_LINES_ACCOUNTED(log);
@@ -125,13 +133,14 @@ TEST(SensorVectors, RotIsNotAttitudeAndBadChecksumsAreCaught) {
   EXPECT_EQ(log.rejected.count("bad checksum"), 2u);  // SBG's published *55, twice
 }
 
-TEST(SensorVectors, IxbluePhtroAndPhinfAreNotReadSentences) {
-  for (const char* name : {"phtro.txt", "phinf.txt"}) {
-    const SensorLog log = parse_sensor_log(with_logger_tags(example_vectors(name)), name, {});
-    EXPECT_LINES_ACCOUNTED(log);
-    EXPECT_TRUE(log.samples.empty());
-    EXPECT_EQ(log.rejected.count("not an attitude sentence"), log.lines_read);
-  }
+TEST(SensorVectors, IxbluePhtroIsCountedUnsupportedAndPhinfNotAttitude) {
+  const SensorLog phtro = parse_sensor_log(with_logger_tags(example_vectors("phtro.txt")), "phtro.txt", {});
+  EXPECT_LINES_ACCOUNTED(phtro);
+  EXPECT_TRUE(phtro.samples.empty());
+  EXPECT_EQ(phtro.rejected.count("unsupported attitude sentence"), 3u);
+  const SensorLog phinf = parse_sensor_log(with_logger_tags(example_vectors("phinf.txt")), "phinf.txt", {});
+  EXPECT_LINES_ACCOUNTED(phinf);
+  EXPECT_EQ(phinf.rejected.count("not an attitude sentence"), 2u);
 }
 
 TEST(SensorVectors, Tss1) {

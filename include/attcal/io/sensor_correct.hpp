@@ -36,15 +36,16 @@ struct CorrectionCounts {
   std::size_t lines = 0;      ///< every line of the text
   std::size_t corrected = 0;  ///< attitude records rewritten with the correction
   std::size_t unchanged = 0;  ///< other lines (and rejected records), copied byte for byte
-  /// Attitude records left unchanged because a corrected angle cannot be written (a TSS1 field
-  /// beyond 99.99 deg, a TSS roll without a convertible pitch).
+  /// Attitude records left unchanged because a corrected angle cannot be written: beyond 90 deg
+  /// of pitch or roll (the reader's range), a TSS roll without a convertible pitch.
   std::size_t uncorrectable = 0;
 };
 
 /// Returns the log text with `add_rad` applied to every attitude record, in the sensor's format
 /// and sign convention (options.format and options.convention, as the reader uses them). Time
-/// options are not used. Throws InputError (like parse_sensor_log) for a CSV without a usable
-/// header. `counts`, when given, receives the per-line accounting.
+/// options are not used. Throws InputError (like parse_sensor_log, but naming no file: the
+/// caller adds it) for a CSV without a usable header. `counts`, when given, receives the
+/// per-line accounting.
 std::string correct_sensor_log(std::string_view text, const SensorReadOptions& options,
                                const AngleCorrection& add_rad, CorrectionCounts* counts = nullptr);
 

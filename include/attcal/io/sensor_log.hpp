@@ -25,7 +25,9 @@
 /// with midnight rollover (a step back of more than 12 h starts the next day).
 ///
 /// Accounting: every line of the file is either used (it produced or contributed to a sample) or
-/// counted under a rejection reason: lines_read == lines_used + rejected.total().
+/// counted under a rejection reason: lines_read == lines_used + rejected.total(). A $PSXN,20 is
+/// used once a $PSXN,23 sample has taken its quality ("quality without attitude" otherwise); the
+/// CSV header is used. iXblue $PHTRO/$PHOCT are counted as "unsupported attitude sentence".
 
 #include <cstddef>
 #include <string>
@@ -45,7 +47,7 @@ enum class SensorFormat {
   csv,   ///< docs/formats/sensor-csv.md
 };
 
-/// Which stamp gives a sample its time.
+/// Which stamp gives a sample its time. CSV rows always carry their own time, which is used.
 enum class TimeSource {
   automatic,  ///< the sentence's own time where it has one, else the logger's tag
   sentence,   ///< only the sentence's own time; sentences without one are rejected "no time"
@@ -79,8 +81,8 @@ struct SensorLog {
 };
 
 /// Parses a sensor log held in memory. `source` names it in the result and in errors. Bad lines
-/// are counted, never thrown; throws InputError only when the whole text cannot be read as the
-/// format (a CSV without a usable header).
+/// are counted, never thrown; throws InputError only for an invalid date in the options and for
+/// a CSV without a usable header.
 SensorLog parse_sensor_log(std::string_view text, const std::string& source, const SensorReadOptions& options);
 
 /// Reads and parses a sensor log file. Throws InputError when it cannot be read.
