@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
     verbs.emplace_back(app.get_subcommands({})[before], std::move(run));
   };
   add(&attcal::cli::add_attitude_command);
+  add(&attcal::cli::add_run_command);
+  add(&attcal::cli::add_correct_command);
   add(&attcal::cli::add_demo_command);
 
   try {

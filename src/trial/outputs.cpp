@@ -7,6 +7,7 @@
 
 #include "attcal/core/error.hpp"
 #include "attcal/report/attitude_csv.hpp"
+#include "attcal/report/comparison_report.hpp"
 #include "attcal/trial/accounting.hpp"
 
 namespace attcal::trial {
@@ -22,13 +23,52 @@ void write_output_file(const std::string& dir, const std::string& name, const st
   }
 }
 
+namespace {
+
+nlohmann::json position_lines_json(const AttitudeRun& run) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const report::InputAccount& a : position_accounts(run)) j.push_back(report::input_json(a));
+  return j;
+}
+
+}  // namespace
+
 void write_attitude_outputs(const AttitudeRun& run, const std::string& dir) {
   write_output_file(dir, "attitude.csv", report::attitude_csv(run.epochs));
   nlohmann::json summary;
   summary["epochs"] = report::epochs_json(epoch_account(run));
-  summary["position_lines"] = nlohmann::json::array();
-  for (const report::InputAccount& a : position_accounts(run)) summary["position_lines"].push_back(report::input_json(a));
+  summary["position_lines"] = position_lines_json(run);
   write_output_file(dir, "summary.json", summary.dump(2) + "\n");
+}
+
+nlohmann::json trial_summary(const TrialRun& run) {
+  nlohmann::json summary;
+  summary["epochs"] = report::epochs_json(run.epochs);
+  nlohmann::json sensor = report::input_json(run.sensor_lines);
+  summary["sensor_lines"] = {{"read", sensor["read"]}, {"used", sensor["used"]}, {"rejected", sensor["rejected"]},
+                             {"rejected_first", sensor["rejected_first"]}, {"file", run.sensor_lines.file},
+                             {"unchecked", run.sensor_lines.unchecked}};
+  report::add_comparison_json(run.comparison, summary);
+  summary["position_lines"] = position_lines_json(run.attitude);
+  return summary;
+}
+
+std::string trial_report_markdown(const TrialRun& run, const io::Survey& survey) {
+  std::string md = "# attcal field check\n\n";
+  md += "Survey `" + survey.path + "`: " + std::to_string(survey.antennas.size()) + " antennas, sensor log `" +
+        run.sensor_lines.file + "`.\n\n";
+  md += report::comparison_markdown(run.comparison);
+  std::vector<report::InputAccount> inputs = position_accounts(run.attitude);
+  inputs.push_back(run.sensor_lines);
+  md += report::accounting_markdown(run.epochs, inputs);
+  return md;
+}
+
+void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const std::string& dir) {
+  write_output_file(dir, "attitude.csv", report::attitude_csv(run.attitude.epochs));
+  write_output_file(dir, "comparison.csv", report::comparison_csv(run.differences));
+  write_output_file(dir, "summary.json", trial_summary(run).dump(2) + "\n");
+  write_output_file(dir, "report.md", trial_report_markdown(run, survey));
 }
 
 }  // namespace attcal::trial

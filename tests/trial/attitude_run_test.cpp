@@ -43,12 +43,15 @@ struct Track {
 };
 
 // A straight track heading 045 over `length_m`, one epoch per second, with a gentle motion.
+// Positions carry noise of sigma_m per axis; their stated covariance is that, or 1 mm for
+// noiseless tracks (a zero covariance is not a valid observation).
 Track make_track(double length_m, int epochs, double sigma_m, std::uint64_t seed) {
   Track t;
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> noise(0.0, 1.0);
   const geodesy::Geodetic start{deg_to_rad(26.5), deg_to_rad(54.0), 2.0};
-  const Eigen::Matrix3d cov = Eigen::Matrix3d::Identity() * sigma_m * sigma_m;
+  const double stated_sigma_m = sigma_m > 0.0 ? sigma_m : 0.001;
+  const Eigen::Matrix3d cov = Eigen::Matrix3d::Identity() * stated_sigma_m * stated_sigma_m;
   for (int k = 0; k < epochs; ++k) {
     const double s = length_m * k / (epochs - 1);
     const double north = s * std::cos(deg_to_rad(45.0)), east = s * std::sin(deg_to_rad(45.0));
@@ -74,9 +77,6 @@ Track make_track(double length_m, int epochs, double sigma_m, std::uint64_t seed
 
 TEST(AttitudeRun, PerEpochLocalLevelFrameHasNoBiasOverTenKilometres) {
   Track t = make_track(10000.0, 11, 0.0, 1);
-  for (auto& log : t.logs) {
-    for (auto& r : log.records) r.cov_ecef_m2 = Eigen::Matrix3d::Identity() * 1e-6;
-  }
   const AttitudeRun run = solve_attitude(t.logs, table1_geometry(), SolveOptions{}, 0.005);
   ASSERT_EQ(run.solved, t.truth.size());
   for (std::size_t k = 0; k < t.truth.size(); ++k) {
@@ -109,6 +109,7 @@ double mean_nees(io::BaselineCovariance model, int trials) {
   Track t = make_track(200.0, trials, 0.005, 7);
   SolveOptions options;
   options.covariance = model;
+  options.exclude_outliers = false;  // keep every epoch: false alarms would bias the sample
   AntennaGeometry g = table1_geometry();
   g.survey_sigma_m = 1e-6;  // the body frame known exactly: only GNSS noise
   const AttitudeRun run = solve_attitude(t.logs, g, options, 0.005);

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -44,5 +45,9 @@ nlohmann::json detail_json(const RejectionTally& tally);
 
 nlohmann::json epochs_json(const EpochAccount& account);
 nlohmann::json input_json(const InputAccount& account);
+
+/// The accounting as Markdown: where every epoch and every input line went, with the first line
+/// numbers (or epoch numbers) of each reason.
+std::string accounting_markdown(const EpochAccount& epochs, std::span<const InputAccount> inputs);
 
 }  // namespace attcal::report

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "attcal/trial/attitude_run.hpp"
+#include "attcal/trial/trial_run.hpp"
 
 namespace attcal::trial {
 
@@ -14,5 +15,14 @@ void write_output_file(const std::string& dir, const std::string& name, const st
 
 /// attitude.csv and summary.json (epoch and position-line accounting) of an attitude run.
 void write_attitude_outputs(const AttitudeRun& run, const std::string& dir);
+
+/// summary.json of a field check, as design.md specifies it.
+nlohmann::json trial_summary(const TrialRun& run);
+
+/// report.md: Tables 2 and 3, the verdict, the accounting.
+std::string trial_report_markdown(const TrialRun& run, const io::Survey& survey);
+
+/// attitude.csv, comparison.csv, summary.json and report.md of a field check.
+void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const std::string& dir);
 
 }  // namespace attcal::trial

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// @file
+/// Rendering of a sensor comparison: the summary.json sections of design.md (arc seconds),
+/// comparison.csv, and the paper's Tables 2 and 3 for report.md (degrees, minutes, seconds).
+
+#include <nlohmann/json.hpp>
+#include <span>
+#include <string>
+
+#include "attcal/calibration/comparison.hpp"
+
+namespace attcal::report {
+
+/// "gnss_precision_arcsec", "sensor_minus_gnss_arcsec", "correction_arcsec", "nominal_pass",
+/// added to `summary` with exactly design.md's keys. Statistics of no sample are null.
+void add_comparison_json(const calibration::Comparison& c, nlohmann::json& summary);
+
+/// comparison.csv: one row per compared epoch,
+///   time_gpst,gnss_heading_deg,gnss_pitch_deg,gnss_roll_deg,sensor_heading_deg,sensor_pitch_deg,
+///   sensor_roll_deg,diff_heading_arcsec,diff_pitch_arcsec,diff_roll_arcsec
+/// (differences sensor - GNSS, heading wrapped to (-180, 180] deg; empty where an angle is
+/// missing).
+std::string comparison_csv(std::span<const calibration::EpochDifference> differences);
+
+/// Table 2 (GNSS precision) and Table 3 (sensor - GNSS) as Markdown tables in the paper's
+/// order (pitch, roll, heading) and DMS form, followed by the correction and the verdict.
+std::string comparison_markdown(const calibration::Comparison& c);
+
+}  // namespace attcal::report

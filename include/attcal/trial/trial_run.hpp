@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// @file
+/// A whole field check (design.md data flow): positions -> attitude -> the sensor's log on GPS
+/// time -> alignment at the GNSS epochs -> comparison (the paper's Tables 2 and 3), with the
+/// accounting of every epoch and line.
+
+#include <string>
+#include <vector>
+
+#include "attcal/calibration/alignment.hpp"
+#include "attcal/calibration/comparison.hpp"
+#include "attcal/io/sensor_log.hpp"
+#include "attcal/io/survey.hpp"
+#include "attcal/report/summary.hpp"
+#include "attcal/trial/attitude_run.hpp"
+
+namespace attcal::trial {
+
+struct TrialRun {
+  AttitudeRun attitude;
+  io::SensorLog sensor;  ///< as read; sample times on the sensor's own scale
+  calibration::Comparison comparison;
+  std::vector<calibration::EpochDifference> differences;  ///< one per compared epoch
+  /// gnss == compared + rejected.total(): solved epochs the sensor did not cover are counted
+  /// under the alignment's reason.
+  report::EpochAccount epochs;
+  /// lines == used + rejected.total(); samples the alignment skipped are moved to rejected.
+  report::InputAccount sensor_lines;
+};
+
+/// The reader options a survey's [sensor] section asks for.
+io::SensorReadOptions sensor_read_options(const io::SensorSection& sensor);
+
+/// Runs the survey end to end. Throws InputError when the survey has no [sensor] section or an
+/// input cannot be read at all.
+TrialRun run_trial(const io::Survey& survey);
+
+/// Compares a sensor log already read with an attitude run (the library entry point under
+/// run_trial, also for logs that come from elsewhere).
+TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::SensorSection& options);
+
+}  // namespace attcal::trial

@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/report/comparison_report.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iterator>
+
+#include "attcal/calibration/dms.hpp"
+#include "attcal/core/angle.hpp"
+
+namespace attcal::report {
+namespace {
+
+nlohmann::json arcsec(double rad) {
+  return std::isfinite(rad) ? nlohmann::json(rad_to_arcsec(rad)) : nlohmann::json(nullptr);
+}
+
+nlohmann::json precision_json(const calibration::AngleStatistics& s) {
+  return {{"mean", arcsec(s.mean)}, {"std", arcsec(s.std)}, {"min", arcsec(s.min)}, {"max", arcsec(s.max)}};
+}
+
+nlohmann::json difference_json(const calibration::AngleStatistics& s) {
+  return {{"n", s.n},          {"mean", arcsec(s.mean)}, {"std", arcsec(s.std)},
+          {"min", arcsec(s.min)}, {"max", arcsec(s.max)},   {"rmse", arcsec(s.rmse)}};
+}
+
+std::string cell(double v, const char* spec) {
+  return std::isfinite(v) ? fmt::format(fmt::runtime(spec), v) : std::string();
+}
+
+std::string dms(double rad) { return std::isfinite(rad) ? calibration::format_dms(rad) : std::string("-"); }
+
+}  // namespace
+
+void add_comparison_json(const calibration::Comparison& c, nlohmann::json& summary) {
+  summary["gnss_precision_arcsec"] = {{"heading", precision_json(c.gnss_sigma_heading)},
+                                      {"pitch", precision_json(c.gnss_sigma_pitch)},
+                                      {"roll", precision_json(c.gnss_sigma_roll)}};
+  summary["sensor_minus_gnss_arcsec"] = {{"heading", difference_json(c.heading.difference)},
+                                         {"pitch", difference_json(c.pitch.difference)},
+                                         {"roll", difference_json(c.roll.difference)}};
+  summary["correction_arcsec"] = {{"heading", arcsec(c.heading.correction_rad)},
+                                  {"pitch", arcsec(c.pitch.correction_rad)},
+                                  {"roll", arcsec(c.roll.correction_rad)}};
+  summary["nominal_pass"] = {{"heading", c.heading.pass}, {"pitch", c.pitch.pass}, {"roll", c.roll.pass}};
+}
+
+std::string comparison_csv(std::span<const calibration::EpochDifference> differences) {
+  fmt::memory_buffer out;
+  fmt::format_to(std::back_inserter(out),
+                 "time_gpst,gnss_heading_deg,gnss_pitch_deg,gnss_roll_deg,sensor_heading_deg,sensor_pitch_deg,"
+                 "sensor_roll_deg,diff_heading_arcsec,diff_pitch_arcsec,diff_roll_arcsec\n");
+  for (const calibration::EpochDifference& d : differences) {
+    const double sensor_heading = d.sensor.heading_rad;
+    fmt::format_to(std::back_inserter(out), "{},{:.7f},{:.7f},{:.7f},{},{},{},{},{},{}\n", format_iso(d.time, 3),
+                   wrap_360_deg(rad_to_deg(d.gnss.heading_rad)), rad_to_deg(d.gnss.pitch_rad),
+                   rad_to_deg(d.gnss.roll_rad),
+                   cell(std::isfinite(sensor_heading) ? wrap_360_deg(rad_to_deg(sensor_heading)) : sensor_heading, "{:.7f}"),
+                   cell(rad_to_deg(d.sensor.pitch_rad), "{:.7f}"), cell(rad_to_deg(d.sensor.roll_rad), "{:.7f}"),
+                   cell(rad_to_arcsec(d.heading_rad), "{:.2f}"), cell(rad_to_arcsec(d.pitch_rad), "{:.2f}"),
+                   cell(rad_to_arcsec(d.roll_rad), "{:.2f}"));
+  }
+  return fmt::to_string(out);
+}
+
+std::string comparison_markdown(const calibration::Comparison& c) {
+  fmt::memory_buffer out;
+  auto o = std::back_inserter(out);
+  fmt::format_to(o, "## Table 2 — precision of the GNSS attitude (per-epoch standard deviation)\n\n");
+  fmt::format_to(o, "| | pitch | roll | heading |\n|---|---|---|---|\n");
+  const calibration::AngleStatistics* t2[3] = {&c.gnss_sigma_pitch, &c.gnss_sigma_roll, &c.gnss_sigma_heading};
+  fmt::format_to(o, "| mean | {} | {} | {} |\n", dms(t2[0]->mean), dms(t2[1]->mean), dms(t2[2]->mean));
+  fmt::format_to(o, "| std | {} | {} | {} |\n", dms(t2[0]->std), dms(t2[1]->std), dms(t2[2]->std));
+  fmt::format_to(o, "| min | {} | {} | {} |\n", dms(t2[0]->min), dms(t2[1]->min), dms(t2[2]->min));
+  fmt::format_to(o, "| max | {} | {} | {} |\n\n", dms(t2[0]->max), dms(t2[1]->max), dms(t2[2]->max));
+
+  fmt::format_to(o, "## Table 3 — attitude sensor minus GNSS\n\n");
+  fmt::format_to(o, "| | pitch | roll | heading |\n|---|---|---|---|\n");
+  const calibration::AngleComparison* t3[3] = {&c.pitch, &c.roll, &c.heading};
+  fmt::format_to(o, "| epochs | {} | {} | {} |\n", t3[0]->difference.n, t3[1]->difference.n, t3[2]->difference.n);
+  fmt::format_to(o, "| mean | {} | {} | {} |\n", dms(t3[0]->difference.mean), dms(t3[1]->difference.mean),
+                 dms(t3[2]->difference.mean));
+  fmt::format_to(o, "| std | {} | {} | {} |\n", dms(t3[0]->difference.std), dms(t3[1]->difference.std),
+                 dms(t3[2]->difference.std));
+  fmt::format_to(o, "| min | {} | {} | {} |\n", dms(t3[0]->difference.min), dms(t3[1]->difference.min),
+                 dms(t3[2]->difference.min));
+  fmt::format_to(o, "| max | {} | {} | {} |\n", dms(t3[0]->difference.max), dms(t3[1]->difference.max),
+                 dms(t3[2]->difference.max));
+  fmt::format_to(o, "| RMSE (accuracy) | {} | {} | {} |\n", dms(t3[0]->difference.rmse), dms(t3[1]->difference.rmse),
+                 dms(t3[2]->difference.rmse));
+  fmt::format_to(o, "| correction (add to the sensor) | {} | {} | {} |\n", dms(t3[0]->correction_rad),
+                 dms(t3[1]->correction_rad), dms(t3[2]->correction_rad));
+  fmt::format_to(o, "| nominal accuracy | {} | {} | {} |\n", dms(t3[0]->nominal_rad), dms(t3[1]->nominal_rad),
+                 dms(t3[2]->nominal_rad));
+  auto verdict = [](const calibration::AngleComparison& a) {
+    return a.difference.n == 0 ? "not compared" : a.pass ? "**pass**" : "**FAIL**";
+  };
+  fmt::format_to(o, "| verdict (RMSE <= nominal) | {} | {} | {} |\n\n", verdict(*t3[0]), verdict(*t3[1]),
+                 verdict(*t3[2]));
+  fmt::format_to(o,
+                 "The RMSE is the sensor's accuracy as installed; the standard deviation is what remains "
+                 "once the correction is applied. Standard deviations are population values (RMSE² = "
+                 "mean² + std²).\n\n");
+  return fmt::to_string(out);
+}
+
+}  // namespace attcal::report
