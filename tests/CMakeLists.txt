@@ -28,5 +28,8 @@ attcal_test(attitude_test SOURCES attitude/conventions_test.cpp LIBS attcal::att
 attcal_test(calibration_test SOURCES calibration/alignment_test.cpp calibration/comparison_test.cpp
             calibration/dms_test.cpp calibration/statistics_test.cpp LIBS attcal::calibration)
 attcal_test(io_test SOURCES io/nmea_sentence_test.cpp io/text_file_test.cpp io/survey_test.cpp LIBS attcal::io)
+attcal_test(io_positions_test SOURCES io/rtklib_pos_test.cpp io/nmea_positions_test.cpp io/position_csv_test.cpp
+            io/position_real_data_test.cpp io/position_accounting_test.cpp
+            LIBS attcal::io GeographicLib::GeographicLib)
 attcal_test(io_sensor_test SOURCES io/sensor_vectors_test.cpp io/sensor_real_test.cpp io/sensor_convention_test.cpp
             io/sensor_time_test.cpp io/sensor_csv_test.cpp io/sensor_correct_test.cpp LIBS attcal::io)

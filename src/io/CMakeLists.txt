@@ -5,6 +5,12 @@ attcal_module(io
     text_file.cpp
     survey.cpp
     # antenna-position readers
+    position_covariance.cpp
+    position_log_builder.cpp
+    rtklib_pos_header.cpp
+    rtklib_pos.cpp
+    nmea_positions.cpp
+    position_csv.cpp
     # attitude-sensor log readers
     sensor_convention.cpp
     logger_tag.cpp

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,18 @@ struct PositionLog {
   std::vector<PositionRecord> records; ///< in file order
   std::size_t data_lines = 0;          ///< lines that were data candidates (not header/comment/blank)
   RejectionTally rejected;             ///< data lines not turned into records, by reason
-  std::size_t variances_floored = 0;   ///< records whose zero/negative variances were floored
+  std::size_t variances_floored = 0;   ///< records with a variance below sigma_floor_m^2 (raised to it)
+  /// Records whose covariance, after the variance floor, still had an eigenvalue below
+  /// sigma_floor_m^2 (not positive definite, or nearly so): those eigenvalues were raised to it.
+  std::size_t covariances_repaired = 0;
+  /// Lines that completed other records instead of being data themselves (NMEA GST and ZDA);
+  /// every line is blank, header, auxiliary or data, and data_lines == records + rejected.
+  std::size_t auxiliary_lines = 0;
+  /// True when the heights were above the geoid rather than the ellipsoid (RTKLIB "geodetic"
+  /// heights, NMEA GGA without a geoid separation): every ECEF position is then displaced along
+  /// the vertical by the geoid undulation, alike for antennas metres apart, so baselines are
+  /// unaffected at the millimetre level.
+  bool heights_above_geoid = false;
 };
 
 /// Options shared by the position readers.
@@ -46,6 +58,12 @@ struct PositionReadOptions {
   /// Date (UTC) for NMEA time-of-day sentences when the file has no ZDA. Calendar date only.
   bool has_date = false;
   int year = 0, month = 0, day = 0;
+  /// Origin of an RTKLIB e/n/u-baseline file (WGS84 ECEF, metres). When set it is used instead
+  /// of the file's "% ref pos"; it is needed for moving-base output, which has none.
+  std::optional<Eigen::Vector3d> enu_origin_ecef_m;
+  /// Standard deviation (metres, each axis) given to positions of a CSV without sd columns;
+  /// 0 means such a CSV is an error.
+  double assumed_sigma_m = 0.0;
 };
 
 }  // namespace attcal::io

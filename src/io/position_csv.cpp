@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/io/position_csv.hpp"
+
+#include <array>
+#include <cmath>
+#include <optional>
+
+#include "attcal/core/angle.hpp"
+#include "attcal/core/error.hpp"
+#include "attcal/geodesy/geodetic.hpp"
+#include "attcal/io/text_file.hpp"
+#include "attcal/time/leap_seconds.hpp"
+#include "line_fields.hpp"
+#include "position_log_builder.hpp"
+
+namespace attcal::io {
+namespace {
+
+constexpr std::size_t kAbsent = static_cast<std::size_t>(-1);
+
+// Every column the format knows, and the group each belongs to.
+enum Column : std::size_t {
+  time_gpst, time_utc,
+  lat_deg, lon_deg, height_m,
+  x_m, y_m, z_m,
+  sd_e_m, sd_n_m, sd_u_m,
+  sd_x_m, sd_y_m, sd_z_m,
+  quality, satellites,
+  kColumnCount
+};
+
+constexpr std::array<std::string_view, kColumnCount> kNames = {
+    "time_gpst", "time_utc", "lat_deg", "lon_deg", "height_m", "x_m",     "y_m",        "z_m",
+    "sd_e_m",    "sd_n_m",   "sd_u_m",  "sd_x_m",  "sd_y_m",   "sd_z_m",  "quality",    "satellites"};
+
+struct CsvLayout {
+  std::array<std::size_t, kColumnCount> field;  // field index of each column, kAbsent if none
+  std::size_t columns = 0;
+  bool has(Column c) const { return field[c] != kAbsent; }
+};
+
+// How many of the three columns from `first` are present: 0 or 3 is a whole group.
+std::size_t group_count(const CsvLayout& l, Column first) {
+  return static_cast<std::size_t>(l.has(first)) + l.has(static_cast<Column>(first + 1)) + l.has(static_cast<Column>(first + 2));
+}
+
+CsvLayout parse_header(const detail::LineFields& names, const std::string& source, std::size_t line,
+                       const PositionReadOptions& options) {
+  CsvLayout l;
+  l.field.fill(kAbsent);
+  l.columns = names.size();
+  if (names.overflow()) throw InputError(source, line, "too many columns");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    std::size_t c = 0;
+    while (c < kColumnCount && kNames[c] != names[i]) ++c;
+    if (c == kColumnCount) throw InputError(source, line, "unknown column '" + std::string(names[i]) + "'");
+    if (l.field[c] != kAbsent) throw InputError(source, line, "column '" + std::string(names[i]) + "' appears twice");
+    l.field[c] = i;
+  }
+  if (l.has(time_gpst) == l.has(time_utc)) throw InputError(source, line, "expected one time column: time_gpst or time_utc");
+  for (Column first : {lat_deg, x_m, sd_e_m, sd_x_m}) {
+    const std::size_t n = group_count(l, first);
+    if (n != 0 && n != 3) {
+      throw InputError(source, line, "incomplete column group: " + std::string(kNames[first]) + "," +
+                                         std::string(kNames[first + 1]) + "," + std::string(kNames[first + 2]));
+    }
+  }
+  const bool llh = group_count(l, lat_deg) == 3, xyz = group_count(l, x_m) == 3;
+  if (llh == xyz) throw InputError(source, line, "expected one position group: lat_deg,lon_deg,height_m or x_m,y_m,z_m");
+  const bool sd_enu = group_count(l, sd_e_m) == 3, sd_ecef = group_count(l, sd_x_m) == 3;
+  if (sd_enu && sd_ecef) throw InputError(source, line, "expected at most one sd group: sd_e_m,... or sd_x_m,...");
+  if (!sd_enu && !sd_ecef && !(options.assumed_sigma_m > 0.0)) {
+    throw InputError(source, line, "no sd columns (sd_e_m,sd_n_m,sd_u_m or sd_x_m,sd_y_m,sd_z_m) and no assumed sigma given");
+  }
+  return l;
+}
+
+std::optional<PositionQuality> parse_quality(std::string_view text) {
+  int n = 0;
+  if (detail::parse_field_int(text, n)) {
+    if (n < 1 || n > 7) return std::nullopt;
+    return static_cast<PositionQuality>(n);
+  }
+  for (int q = 1; q <= 7; ++q) {
+    if (to_string(static_cast<PositionQuality>(q)) == text) return static_cast<PositionQuality>(q);
+  }
+  return std::nullopt;
+}
+
+class CsvReader {
+ public:
+  CsvReader(const std::string& source, const PositionReadOptions& options) : out_(source, options) {}
+
+  PositionLog read(std::string_view text) {
+    LineCursor lines(text);
+    std::string_view line;
+    while (lines.next(line)) {
+      const std::string_view trimmed = detail::LineFields::trim(line);
+      if (trimmed.empty() || trimmed == "\r" || trimmed.front() == '#') continue;
+      fields_.split_commas(trimmed);
+      if (!layout_) {
+        layout_ = parse_header(fields_, out_.source(), lines.number(), out_.options());
+      } else {
+        data_line(lines.number());
+      }
+    }
+    if (!layout_) throw InputError(out_.source(), 0, "no header line naming the columns");
+    return out_.finish();
+  }
+
+ private:
+  bool number(Column c, double& v) const { return detail::parse_field_double(fields_[layout_->field[c]], v); }
+
+  void data_line(std::size_t line) {
+    const CsvLayout& l = *layout_;
+    if (fields_.overflow() || fields_.size() != l.columns) return out_.reject("wrong column count", line);
+
+    const bool utc = l.has(time_utc);
+    const std::string_view time_text = fields_[l.field[utc ? time_utc : time_gpst]];
+    Time t;
+    if ((!utc && !time_text.empty() && (time_text.back() == 'Z' || time_text.back() == 'z')) ||
+        time_text.size() < 19 || !parse_iso(time_text, utc ? TimeScale::utc : TimeScale::gpst, t)) {
+      return out_.reject("bad time", line);
+    }
+    const Time gpst = to_gpst(t);
+
+    const bool llh = l.has(lat_deg);
+    double p[3];
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (!number(static_cast<Column>((llh ? lat_deg : x_m) + k), p[k])) return out_.reject("unparsable number", line);
+    }
+    Eigen::Vector3d ecef(p[0], p[1], p[2]);
+    double lat = 0.0, lon = 0.0;
+    if (llh) {
+      if (!(std::fabs(p[0]) <= 90.0)) return out_.reject("latitude out of range", line);
+      if (!(std::fabs(p[1]) <= 180.0)) return out_.reject("longitude out of range", line);
+      lat = deg_to_rad(p[0]);
+      lon = deg_to_rad(p[1]);
+      ecef = geodesy::ecef_from_geodetic({lat, lon, p[2]});
+    }
+
+    const bool sd_enu = l.has(sd_e_m), sd_ecef = l.has(sd_x_m);
+    double sd[3] = {out_.options().assumed_sigma_m, out_.options().assumed_sigma_m, out_.options().assumed_sigma_m};
+    if (sd_enu || sd_ecef) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        if (!number(static_cast<Column>((sd_enu ? sd_e_m : sd_x_m) + k), sd[k])) return out_.reject("unparsable number", line);
+        if (sd[k] < 0.0) return out_.reject("negative sd", line);
+      }
+    }
+    const Eigen::Matrix3d cov = Eigen::Vector3d(sd[0] * sd[0], sd[1] * sd[1], sd[2] * sd[2]).asDiagonal();
+
+    PositionQuality q = PositionQuality::fixed;
+    if (l.has(quality)) {
+      const auto parsed = parse_quality(fields_[l.field[quality]]);
+      if (!parsed) return out_.reject("bad quality", line);
+      q = *parsed;
+    }
+    int n = -1;
+    if (l.has(satellites) && !fields_[l.field[satellites]].empty() &&
+        (!detail::parse_field_int(fields_[l.field[satellites]], n) || n < 0)) {
+      return out_.reject("bad satellite count", line);
+    }
+
+    if (!sd_enu) return out_.add_ecef(gpst, ecef, cov, q, n, line);
+    if (!llh) {
+      const geodesy::Geodetic g = geodesy::geodetic_from_ecef(ecef);
+      lat = g.lat_rad;
+      lon = g.lon_rad;
+    }
+    out_.add(gpst, ecef, cov, geodesy::enu_from_ecef(lat, lon).transpose(), q, n, line);
+  }
+
+  detail::PositionLogBuilder out_;
+  std::optional<CsvLayout> layout_;
+  detail::LineFields fields_;
+};
+
+}  // namespace
+
+PositionLog parse_position_csv(std::string_view text, const std::string& source, const PositionReadOptions& options) {
+  return CsvReader(source, options).read(text);
+}
+
+PositionLog read_position_csv(const std::string& path, const PositionReadOptions& options) {
+  return parse_position_csv(read_text_file(path), path, options);
+}
+
+}  // namespace attcal::io
