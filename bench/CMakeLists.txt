@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: MIT
+find_package(benchmark REQUIRED)
+
+# attcal_benchmark(NAME SOURCES ... LIBS ...): one Google Benchmark program, built with the
+# project's warnings. Run from the build tree, e.g. bench/attitude_bench --benchmark_repetitions=5.
+function(attcal_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE attcal_build_flags benchmark::benchmark_main ${ARG_LIBS})
+endfunction()
+
+attcal_benchmark(attitude_bench SOURCES attitude_bench.cpp LIBS attcal::attitude)

@@ -24,7 +24,9 @@ attcal_test(core_test SOURCES core/angle_test.cpp core/chi_square_test.cpp core/
 attcal_test(time_test SOURCES time/time_test.cpp time/leap_seconds_test.cpp LIBS attcal::time)
 attcal_test(geodesy_test SOURCES geodesy/geodetic_test.cpp geodesy/local_level_test.cpp
             LIBS attcal::geodesy GeographicLib::GeographicLib)
-attcal_test(attitude_test SOURCES attitude/conventions_test.cpp LIBS attcal::attitude)
+attcal_test(attitude_test SOURCES attitude/conventions_test.cpp attitude/direct_closed_form_test.cpp
+            attitude/gauss_helmert_test.cpp attitude/gauss_helmert_statistics_test.cpp attitude/rejection_test.cpp
+            LIBS attcal::attitude)
 attcal_test(calibration_test SOURCES calibration/alignment_test.cpp calibration/comparison_test.cpp
             calibration/dms_test.cpp calibration/statistics_test.cpp LIBS attcal::calibration)
 attcal_test(io_test SOURCES io/nmea_sentence_test.cpp io/text_file_test.cpp io/survey_test.cpp LIBS attcal::io)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <vector>
 
 #include "attcal/core/angle.hpp"
@@ -64,6 +65,17 @@ std::string format_tss1(double value_deg) {
   return buf;
 }
 
+// Whether the hex letters after a line's last '*' are lower case; nullopt without letters.
+std::optional<bool> checksum_lower_case(std::string_view line) {
+  const std::size_t star = line.rfind('*');
+  if (star == std::string_view::npos) return std::nullopt;
+  for (char c : line.substr(star + 1)) {
+    if (c >= 'a' && c <= 'f') return true;
+    if (c >= 'A' && c <= 'F') return false;
+  }
+  return std::nullopt;
+}
+
 struct Edit {
   std::size_t pos = 0, len = 0;
   std::string text;
@@ -92,14 +104,9 @@ class LineCorrector {
     return true;
   }
 
-  // Notes the case of a checksum as the default for digits-only ones.
+  // Notes the case of a sentence's checksum: the default for digits-only ones.
   void note_checksum_case(std::string_view line) {
-    const std::size_t star = line.rfind('*');
-    if (star == std::string_view::npos) return;
-    for (char c : line.substr(star + 1)) {
-      if (c >= 'a' && c <= 'f') lower_case_ = true;
-      if (c >= 'A' && c <= 'F') lower_case_ = false;
-    }
+    if (const auto lower = checksum_lower_case(line)) lower_case_ = *lower;
   }
 
  private:
@@ -116,9 +123,14 @@ class LineCorrector {
     } else {
       const NumberStyle st = style_of(old_text);
       double v = round_to(new_deg, st.decimals);
-      if (heading && v >= 360.0) v -= 360.0;
-      if (!heading && std::abs(v) > 90.0) return false;  // the reader would reject it
-      if (v == round_to(old_deg, st.decimals)) return true;
+      const double old_v = round_to(old_deg, st.decimals);
+      if (heading) {
+        if (v >= 360.0) v -= 360.0;
+        if (v == wrap_360_deg(old_v)) return true;  // "360.00" stays as written
+      } else {
+        if (std::abs(v) > 90.0) return false;  // the reader would reject it
+        if (v == old_v) return true;
+      }
       e.text = format_like(st, v);
     }
     edits_.push_back(std::move(e));
@@ -129,12 +141,7 @@ class LineCorrector {
     const std::size_t star = line.rfind('*');
     unsigned x = 0;
     for (std::size_t i = record_pos + 1; i < star; ++i) x ^= static_cast<unsigned char>(line[i]);
-    bool lower = lower_case_;
-    for (char c : line.substr(star + 1)) {
-      if (c >= 'a' && c <= 'f') lower = true;
-      if (c >= 'A' && c <= 'F') lower = false;
-    }
-    const char* digits = lower ? "0123456789abcdef" : "0123456789ABCDEF";
+    const char* digits = checksum_lower_case(line).value_or(lower_case_) ? "0123456789abcdef" : "0123456789ABCDEF";
     line[star + 1] = digits[x >> 4];
     line[star + 2] = digits[x & 0xF];
   }
@@ -184,7 +191,7 @@ std::string correct_sensor_log(std::string_view text, const SensorReadOptions& o
       }
       out += line;
     }
-    if (options.format == SensorFormat::nmea && r.reject.empty()) corrector.note_checksum_case(content);
+    if (options.format == SensorFormat::nmea) corrector.note_checksum_case(content);
     out += ending;
   }
   if (counts) *counts = c;

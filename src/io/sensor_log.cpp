@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "attcal/io/sensor_log.hpp"
 
+#include <cmath>
+#include <limits>
+
 #include "attcal/core/angle.hpp"
 #include "attcal/core/error.hpp"
 #include "attcal/io/text_file.hpp"
@@ -86,6 +89,20 @@ struct QualityState {
     line = line_number;
     used = false;
   }
+  // Sets NaN the angles the flags say are invalid; true when it removed any.
+  bool void_angles(AttitudeAngles& a) const {
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    bool voided = false;
+    if (heading_void && !std::isnan(a.heading_rad)) {
+      a.heading_rad = kNaN;
+      voided = true;
+    }
+    if (roll_pitch_void && (!std::isnan(a.pitch_rad) || !std::isnan(a.roll_rad))) {
+      a.pitch_rad = a.roll_rad = kNaN;
+      voided = true;
+    }
+    return voided;
+  }
   void use(SensorLog& log) {
     if (used) return;
     used = true;
@@ -132,15 +149,7 @@ SensorLog parse_sensor_log(std::string_view text, const std::string& source, con
       continue;
     }
     AttitudeAngles reading{deg_to_rad(r.heading_deg), deg_to_rad(r.pitch_deg), deg_to_rad(r.roll_deg)};
-    bool voided = false;
-    if (r.takes_quality && quality.heading_void && !std::isnan(reading.heading_rad)) {
-      reading.heading_rad = std::numeric_limits<double>::quiet_NaN();
-      voided = true;
-    }
-    if (r.takes_quality && quality.roll_pitch_void && (!std::isnan(reading.pitch_rad) || !std::isnan(reading.roll_rad))) {
-      reading.pitch_rad = reading.roll_rad = std::numeric_limits<double>::quiet_NaN();
-      voided = true;
-    }
+    const bool voided = r.takes_quality && quality.void_angles(reading);
     const AttitudeAngles marine = apply_sensor_convention(reading, options.convention);
     if (!std::isnan(reading.roll_rad) && std::isnan(marine.roll_rad)) {
       log.rejected.add("TSS roll not convertible", n);

@@ -194,6 +194,20 @@ TEST(SensorCorrect, RoundTripOnRealLogs) {
   }
 }
 
+TEST(SensorCorrect, ZeroCorrectionKeepsEveryByte) {
+  for (const char* path : {"nbp1406-palmer/NBP1406_seap-2014-08-01", "nbp1406-palmer/NBP1406_gyr1-2014-08-01",
+                           "skq201822s-sikuliaq/SKQ201822S_gyro_1-2018-12-06"}) {
+    const std::string text = read_text_file(real_log(path));
+    EXPECT_EQ(correct_sensor_log(text, {}, {}), text) << path;
+  }
+  const std::string edge = nmea("HEHDT,360.00,T") + "\n" + nmea("PSXN,23,-0.00,+0.00,000.00,0.13") + "\r\n";
+  EXPECT_EQ(correct_sensor_log(edge, {}, {}), edge);
+  SensorReadOptions tss;
+  tss.format = SensorFormat::tss1;
+  const std::string vectors = example_vectors("tss1.txt");
+  EXPECT_EQ(correct_sensor_log(vectors, tss, {}), vectors);
+}
+
 TEST(SensorCorrect, RoundTripOnCsv) {
   SensorReadOptions o;
   o.format = SensorFormat::csv;

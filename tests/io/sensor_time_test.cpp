@@ -3,7 +3,10 @@
 // time-of-day sentences and midnight, and the line accounting of odd lines.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "attcal/core/error.hpp"
+#include "attcal/io/sensor_correct.hpp"
 #include "attcal/io/sensor_log.hpp"
 #include "sensor_test_support.hpp"
 
@@ -163,6 +166,52 @@ TEST(SensorLines, BlankCrLfUncheckedAndGarbage) {
   EXPECT_EQ(log.rejected.count("truncated"), 1u);
   EXPECT_EQ(log.rejected.count("pitch out of range"), 1u);
   EXPECT_EQ(log.rejected.count("roll out of range"), 1u);
+}
+
+TEST(SensorLines, RandomDamageIsAlwaysAccountedFor) {
+  // Valid sentences with random bytes changed, dropped or inserted, and random lines.
+  const std::string seeds[] = {"2014-08-01T00:00:00.951000Z " + nmea("PSXN,23,0.58,-1.09,218.83,0.78"),
+                               "gyr1 2017-11-10T01:00:06.739Z " + nmea("HEHDT,143.7,T"),
+                               nmea("PASHR,183944.821,74.52,T,-1.63,1.51,0.14,0.020,0.020,0.012,2,1"),
+                               "MRU 2013/07/23 20:00:02.077 POSMV :090048  0013F-0067  0035"};
+  std::mt19937 rng(7);
+  const std::string alphabet = "$*,.:-+ 0123456789ABCDEFTZPSXNHD\t/";
+  std::uniform_int_distribution<std::size_t> pick(0, alphabet.size() - 1);
+  for (SensorFormat format : {SensorFormat::nmea, SensorFormat::tss1}) {
+    std::string text;
+    for (int i = 0; i < 4000; ++i) {
+      std::string line = seeds[static_cast<std::size_t>(i) % 4];
+      const int damage = i % 5;
+      for (int k = 0; k < damage; ++k) {
+        std::uniform_int_distribution<std::size_t> at(0, line.size() - 1);
+        switch (k % 3) {
+          case 0: line[at(rng)] = alphabet[pick(rng)]; break;
+          case 1: line.erase(at(rng), 1); break;
+          default: line.insert(at(rng), 1, alphabet[pick(rng)]); break;
+        }
+      }
+      text += line + "\n";
+    }
+    SensorReadOptions o;
+    o.format = format;
+    o.has_date = true;
+    o.year = 2014;
+    o.month = 8;
+    o.day = 1;
+    const SensorLog log = read(text, o);
+    EXPECT_EQ(log.lines_read, 4000u);
+    EXPECT_FALSE(log.samples.empty());
+    for (const auto& s : log.samples) {
+      if (s.has_heading()) {
+        EXPECT_GE(s.heading_rad, 0.0);
+        EXPECT_LT(s.heading_rad, 2.0 * kPi);
+      }
+      if (s.has_roll()) {
+        EXPECT_LE(std::abs(s.roll_rad), kPi / 2);
+      }
+    }
+    EXPECT_EQ(correct_sensor_log(text, o, {}), text);
+  }
 }
 
 TEST(SensorQuality, Psxn20InvalidVoidsTheAffectedAnglesOfTheFollowingPsxn23) {

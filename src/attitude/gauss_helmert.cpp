@@ -1,0 +1,237 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/attitude/gauss_helmert.hpp"
+
+#include <Eigen/Cholesky>
+#include <array>
+#include <cassert>
+#include <cmath>
+
+#include "attcal/core/angle.hpp"
+#include "attcal/core/chi_square.hpp"
+#include "fixed_epoch.hpp"
+#include "wahba.hpp"
+
+namespace attcal::attitude {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// chi_square_quantile(probability, dof) for integer dof, remembered per thread: an adjustment
+/// needs the same two critical values epoch after epoch, and computing one costs microseconds.
+double critical_value(double probability, int dof) {
+  struct Entry {
+    double probability = -1.0;
+    int dof = 0;
+    double quantile = 0.0;
+  };
+  thread_local std::array<Entry, 4> cache;
+  thread_local std::size_t next = 0;
+  for (const Entry& e : cache) {
+    if (e.dof == dof && e.probability == probability) return e.quantile;
+  }
+  Entry& e = cache[next];
+  next = (next + 1) % cache.size();
+  e = {probability, dof, chi_square_quantile(probability, dof)};
+  return e.quantile;
+}
+
+/// Columns 0-2 of *aw: A at the adjusted l's (eq. 12); column 3: w = R l_obs - b_obs (eq. 14
+/// with Pope's correction, which for conditions linear in L reduces to the observed l and b).
+template <int K, typename AW>
+void fill_design(const RotationDerivatives& d, const Eigen::Matrix<double, 3, K>& ll_adjusted,
+                 const Eigen::Matrix<double, 3, K>& ll_obs, const Eigen::Matrix<double, 3, K>& bf_obs, AW* aw) {
+  for (Eigen::Index k = 0; k < ll_obs.cols(); ++k) {
+    const Eigen::Vector3d l = ll_adjusted.col(k);
+    auto rows = aw->template middleRows<3>(3 * k);
+    rows.col(0).noalias() = d.d_h * l;
+    rows.col(1).noalias() = d.d_p * l;
+    rows.col(2).noalias() = d.d_r * l;
+    rows.col(3).noalias() = d.r * ll_obs.col(k) - bf_obs.col(k);
+  }
+}
+
+/// Lower triangle of M = Rb C_l Rb^T + C_b, block by block: M_ij = R C_l,ij R^T + C_b,ij.
+template <typename Cov>
+void fill_m(const Eigen::Matrix3d& r, const Cov& cov_ll, const Cov& cov_bf, Cov* m) {
+  const Eigen::Index k = cov_ll.rows() / 3;
+  for (Eigen::Index i = 0; i < k; ++i) {
+    for (Eigen::Index j = 0; j <= i; ++j) {
+      const Eigen::Matrix3d rc = r * cov_ll.template block<3, 3>(3 * i, 3 * j);
+      m->template block<3, 3>(3 * i, 3 * j).noalias() = rc * r.transpose();
+      m->template block<3, 3>(3 * i, 3 * j) += cov_bf.template block<3, 3>(3 * i, 3 * j);
+    }
+  }
+}
+
+/// Data snooping (header: T_j = k^T E_j (E_j^T Q_k E_j)^-1 E_j^T k) over all antennas.
+template <int K, typename MLlt, typename MiA>
+OutlierTest snoop(const MLlt& m_llt, const MiA& mi_a, const Eigen::Matrix3d& n_inverse,
+                  const Eigen::Matrix<double, internal::kStackRows<K>, 1>& correlates, double outlier_significance) {
+  constexpr int D = internal::kStackRows<K>;
+  const Eigen::Index rows = correlates.rows();
+  using MatD = Eigen::Matrix<double, D, D>;
+  const MatD q = m_llt.solve(MatD::Identity(rows, rows)) - mi_a * n_inverse * mi_a.transpose();
+
+  OutlierTest best;
+  best.critical = critical_value(1.0 - outlier_significance, 3);
+  auto consider = [&](int antenna, const Eigen::Matrix3d& q_jj, const Eigen::Vector3d& k_j) {
+    const Eigen::LLT<Eigen::Matrix3d> llt(q_jj);
+    if (llt.info() != Eigen::Success) return;  // a bias the parameters absorb: not testable
+    const double t = k_j.dot(llt.solve(k_j));
+    if (best.antenna < 0 || t > best.statistic) {
+      best.antenna = antenna;
+      best.statistic = t;
+    }
+  };
+  // Antenna 1: E_1 = [I; I; ...], so E_1^T Q E_1 sums every 3x3 block and E_1^T k every segment.
+  Eigen::Matrix3d q_sum = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d k_sum = Eigen::Vector3d::Zero();
+  for (Eigen::Index i = 0; i < rows / 3; ++i) {
+    for (Eigen::Index j = 0; j < rows / 3; ++j) q_sum += q.template block<3, 3>(3 * i, 3 * j);
+    k_sum += correlates.template segment<3>(3 * i);
+  }
+  consider(0, q_sum, k_sum);
+  for (Eigen::Index i = 0; i < rows / 3; ++i) {
+    consider(static_cast<int>(i) + 1, q.template block<3, 3>(3 * i, 3 * i), correlates.template segment<3>(3 * i));
+  }
+  best.rejected = best.statistic > best.critical;
+  return best;
+}
+
+template <int K>
+GaussHelmertSolution adjust(const internal::FixedEpoch<K>& epoch, const GaussHelmertOptions& options) {
+  constexpr int D = internal::kStackRows<K>;
+  using MatD = Eigen::Matrix<double, D, D>;
+  using VecD = Eigen::Matrix<double, D, 1>;
+  using Mat3K = Eigen::Matrix<double, 3, K>;
+  const Eigen::Index k = epoch.baselines();
+  const Eigen::Index rows = 3 * k;
+
+  GaussHelmertSolution s;
+  Eigen::Vector3d x = paper_angles_from_rotation(internal::wahba_rotation(epoch)).vector();
+  Mat3K ll_adjusted = epoch.ll_m;
+  Eigen::Matrix<double, D, 4> aw(rows, 4);  // [A | w]
+  Eigen::Matrix<double, D, 4> mi_aw(rows, 4);
+  MatD m(rows, rows);
+  Eigen::LLT<MatD> m_llt(rows);
+  Eigen::LLT<Eigen::Matrix3d> n_llt;
+  Eigen::Vector3d dx = Eigen::Vector3d::Zero();
+  VecD correlates = VecD::Zero(rows), rt_k(rows), v_ll = VecD::Zero(rows), v_bf = VecD::Zero(rows);
+
+  s.termination = Termination::max_iterations;
+  for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
+    const RotationDerivatives d = rotation_and_derivatives(PaperAngles::from_vector(x));
+    fill_design<K>(d, ll_adjusted, epoch.ll_m, epoch.bf_m, &aw);
+    fill_m(d.r, epoch.cov_ll_m2, epoch.cov_bf_m2, &m);
+    m_llt.compute(m);
+    if (m_llt.info() != Eigen::Success) {
+      s.rejection = Rejection::bad_covariance;  // C passed its check, so only rounding gets here
+      return s;
+    }
+    mi_aw = m_llt.solve(aw);
+    const Eigen::Matrix<double, 3, 4> at_mi_aw = aw.template leftCols<3>().transpose() * mi_aw;
+    n_llt.compute(at_mi_aw.template leftCols<3>());
+    if (n_llt.info() != Eigen::Success) {
+      s.rejection = Rejection::degenerate_geometry;
+      return s;
+    }
+    dx.noalias() = -n_llt.solve(at_mi_aw.col(3));
+    correlates.noalias() = mi_aw.template leftCols<3>() * dx;
+    correlates += mi_aw.col(3);
+    for (Eigen::Index i = 0; i < k; ++i) {
+      rt_k.template segment<3>(3 * i).noalias() = d.r.transpose() * correlates.template segment<3>(3 * i);
+    }
+    v_ll.noalias() = -epoch.cov_ll_m2 * rt_k;
+    v_bf.noalias() = epoch.cov_bf_m2 * correlates;
+    ll_adjusted = epoch.ll_m + Eigen::Map<const Mat3K>(v_ll.data(), 3, k);
+    x += dx;
+    s.iterations = iteration;
+    if (!x.allFinite() || !v_ll.allFinite() || !v_bf.allFinite()) {
+      s.termination = Termination::non_finite;
+      return s;
+    }
+    if (dx.norm() < options.tolerance_rad) {
+      s.termination = Termination::converged;
+      break;
+    }
+  }
+
+  if (s.iterations == 0) return s;  // max_iterations < 1, a broken precondition
+  s.angles = {wrap_pi(x[0]), x[1], wrap_pi(x[2])};
+  s.covariance_rad2 = n_llt.solve(Eigen::Matrix3d::Identity());
+  s.residuals_m.resize(2 * rows);
+  s.residuals_m << v_ll, v_bf;
+  s.redundancy = static_cast<int>(rows) - 3;
+  s.vtpv = correlates.dot(aw.template leftCols<3>() * dx + aw.col(3));
+  s.variance_factor = s.vtpv / s.redundancy;
+  s.global_test.statistic = s.vtpv;
+  s.global_test.dof = s.redundancy;
+  s.global_test.critical = critical_value(1.0 - options.significance, s.redundancy);
+  s.global_test.passed = s.vtpv <= s.global_test.critical;
+  if (k >= 3) {
+    s.outlier = snoop<K>(m_llt, mi_aw.template leftCols<3>(), s.covariance_rad2, correlates,
+                         options.outlier_significance);
+  }
+  return s;
+}
+
+}  // namespace
+
+bool GaussHelmertOptions::IsValid(std::string* why) const {
+  auto fail = [&](const char* message) {
+    if (why != nullptr) *why = message;
+    return false;
+  };
+  if (max_iterations < 1) return fail("max_iterations must be at least 1");
+  if (!(tolerance_rad > 0.0) || !std::isfinite(tolerance_rad)) return fail("tolerance_rad must be positive and finite");
+  if (!(significance > 0.0 && significance < 1.0)) return fail("significance must be in (0, 1)");
+  if (!(outlier_significance > 0.0 && outlier_significance < 1.0)) {
+    return fail("outlier_significance must be in (0, 1)");
+  }
+  return true;
+}
+
+std::string_view to_string(Termination termination) {
+  switch (termination) {
+    case Termination::converged:
+      return "converged";
+    case Termination::max_iterations:
+      return "maximum iterations reached";
+    case Termination::non_finite:
+      return "non-finite iterate";
+  }
+  return "unknown termination";
+}
+
+GaussHelmertSolution solve_gauss_helmert(const EpochObservations& obs, const GaussHelmertOptions& options) {
+  assert(options.IsValid(nullptr));
+  GaussHelmertSolution solution;
+  solution.rejection = internal::check_shape(obs, /*with_covariance=*/true);
+  if (solution.rejection != Rejection::none) return solution;
+  return internal::dispatch_on_baselines(obs.baselines(), [&](auto baselines) {
+    constexpr int K = decltype(baselines)::value;
+    internal::FixedEpoch<K> epoch;
+    GaussHelmertSolution s;
+    s.rejection = internal::load_epoch(obs, &epoch);
+    if (s.rejection != Rejection::none) return s;
+    return adjust(epoch, options);
+  });
+}
+
+ConditionLinearization linearize_conditions(const PaperAngles& angles, const Eigen::Matrix3Xd& ll_m,
+                                            const Eigen::Matrix3Xd& bf_m) {
+  assert(ll_m.cols() == bf_m.cols());
+  const Eigen::Index rows = 3 * ll_m.cols();
+  const RotationDerivatives d = rotation_and_derivatives(angles);
+  Eigen::Matrix<double, Eigen::Dynamic, 4> aw(rows, 4);
+  fill_design<Eigen::Dynamic>(d, ll_m, ll_m, bf_m, &aw);
+  ConditionLinearization lin;
+  lin.a = aw.leftCols<3>();
+  lin.misclosure_m = aw.col(3);
+  lin.b = Eigen::MatrixXd::Zero(rows, 2 * rows);
+  for (Eigen::Index k = 0; k < ll_m.cols(); ++k) lin.b.block<3, 3>(3 * k, 3 * k) = d.r;
+  lin.b.rightCols(rows) = -Eigen::MatrixXd::Identity(rows, rows);
+  return lin;
+}
+
+}  // namespace attcal::attitude
