@@ -10,3 +10,4 @@ function(attcal_benchmark name)
 endfunction()
 
 attcal_benchmark(attitude_bench SOURCES attitude_bench.cpp LIBS attcal::attitude)
+attcal_benchmark(sensor_bench SOURCES sensor_bench.cpp LIBS attcal::io)
