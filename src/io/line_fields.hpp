@@ -21,7 +21,8 @@ class LineFields {
   bool overflow() const { return overflow_; }
   std::string_view operator[](std::size_t i) const { return fields_[i]; }
 
-  /// Fields separated by runs of space, tab or comma (RTKLIB's separators); empty fields vanish.
+  /// Fields separated by runs of space, tab or comma (RTKLIB's separators; a stray CR too);
+  /// empty fields vanish.
   void split_runs(std::string_view line) {
     count_ = 0;
     overflow_ = false;
@@ -64,7 +65,7 @@ class LineFields {
   }
 
  private:
-  static bool is_run_separator(char c) { return c == ' ' || c == '\t' || c == ','; }
+  static bool is_run_separator(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r'; }
 
   std::array<std::string_view, kMax> fields_{};
   std::size_t count_ = 0;

@@ -92,6 +92,7 @@ class CsvReader {
   CsvReader(const std::string& source, const PositionReadOptions& options) : out_(source, options) {}
 
   PositionLog read(std::string_view text) {
+    if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // a UTF-8 byte-order mark
     LineCursor lines(text);
     std::string_view line;
     while (lines.next(line)) {

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "attcal/io/position_record.hpp"
 #include "attcal/time/time.hpp"

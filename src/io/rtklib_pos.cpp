@@ -106,9 +106,9 @@ EnuOrigin make_origin(const Eigen::Vector3d& ecef_m) {
   return {ecef_m, geodesy::enu_from_ecef(g.lat_rad, g.lon_rad).transpose()};
 }
 
-class PosReader {
+class RtklibPosReader {
  public:
-  PosReader(const std::string& source, const PositionReadOptions& options) : out_(source, options) {
+  RtklibPosReader(const std::string& source, const PositionReadOptions& options) : out_(source, options) {
     if (options.enu_origin_ecef_m) given_origin_ = make_origin(*options.enu_origin_ecef_m);
   }
 
@@ -235,7 +235,7 @@ class PosReader {
 }  // namespace
 
 PositionLog parse_rtklib_pos(std::string_view text, const std::string& source, const PositionReadOptions& options) {
-  return PosReader(source, options).read(text);
+  return RtklibPosReader(source, options).read(text);
 }
 
 PositionLog read_rtklib_pos(const std::string& path, const PositionReadOptions& options) {

@@ -85,6 +85,7 @@ std::optional<RtklibLayout> parse_rtklib_labels(std::string_view text, const std
   // so "sdue(m)" is placed once the form and the other labels are known.
   std::size_t sdue_field = kAbsent;
   std::size_t field = 2;  // the time takes fields 0 and 1
+  bool any_known = false;
 
   auto duplicate = [&](std::string_view label) {
     return InputError(source, line, "column label '" + std::string(label) + "' appears twice");
@@ -122,13 +123,17 @@ std::optional<RtklibLayout> parse_rtklib_labels(std::string_view text, const std
     if (!known && label == "Q") {
       if (layout.quality != kAbsent) throw duplicate(label);
       layout.quality = field;
+      known = true;
     } else if (!known && label == "ns") {
       if (layout.satellites != kAbsent) throw duplicate(label);
       layout.satellites = field;
+      known = true;
     }
+    any_known = any_known || known;
     field += width;
   }
   layout.columns = field;
+  if (!any_known) return std::nullopt;  // a comment that happens to start with GPST, UTC or JST
 
   if (!form) {
     throw InputError(source, line,

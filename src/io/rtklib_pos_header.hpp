@@ -40,7 +40,8 @@ struct RtklibLayout {
 };
 
 /// The layout a column-label line declares. `text` is the line after its '%'. nullopt when the
-/// line is not a label line (its first field is not GPST, UTC or JST). Throws InputError at
+/// line is not a label line (its first field is not GPST, UTC or JST, or no other field is a
+/// label this reader knows: a position, Q, ns or sd label). Throws InputError at
 /// (source, line) when it is one but lacks what a reader needs: the three position columns of
 /// one form, Q, and the three standard-deviation columns (off-diagonal terms may be absent).
 std::optional<RtklibLayout> parse_rtklib_labels(std::string_view text, const std::string& source, std::size_t line);

@@ -57,7 +57,7 @@ TEST(PositionCsv, XyzOnUtcWithEcefSds) {
   const std::string text =
       "x_m,y_m,z_m,time_utc,sd_x_m,sd_y_m,sd_z_m\n"
       "-3817681.3786,3562839.9780,3650158.3752,2024-06-24T08:19:42.000Z,0.0043,0.0047,0.0035\n";
-  const PositionLog log = parse_position_csv(text, "x.csv");
+  const PositionLog log = parse_position_csv("\xEF\xBB\xBF" + text, "x.csv");
   ASSERT_EQ(log.records.size(), 1u);
   EXPECT_EQ(log.records[0].time, Time::from_gps_week_tow(2320, 116400.0));  // UTC + 18 s
   EXPECT_EQ(log.records[0].ecef_m, Eigen::Vector3d(-3817681.3786, 3562839.9780, 3650158.3752));

@@ -240,6 +240,11 @@ TEST(RtklibPos, UninterpretableFilesAreInputErrors) {
     EXPECT_NE(e.message().find("no column-label header line"), std::string::npos) << e.what();
   }
   EXPECT_THROW(parse_rtklib_pos("", "empty.pos"), InputError);
+  // A comment that starts with a time-system name is not a label line.
+  EXPECT_THROW(parse_rtklib_pos("% UTC was used for the base log\n" + data, "comment.pos"), InputError);
+  EXPECT_EQ(parse_rtklib_pos("% UTC was used for the base log\n" + example_text("rtklib_pos_llh_gpst.txt"), "c.pos")
+                .records.size(),
+            7u);
   // Labels without Q, without sds, without a position, or mixing forms: at the label line.
   for (const char* labels : {"%  GPST  latitude(deg) longitude(deg) height(m) ns sdn(m) sde(m) sdu(m)",
                              "%  GPST  latitude(deg) longitude(deg) height(m) Q ns",

@@ -11,7 +11,8 @@
 /// either position group; optionally quality (fixed, float, sbas, dgps, single, ppp,
 /// dead reckoning, or RTKLIB's numbers 1..7; absent: fixed) and satellites (empty: unknown, -1).
 /// Without an sd group every axis gets PositionReadOptions::assumed_sigma_m, which must then be
-/// positive. Lines starting with '#' are comments, blank lines are skipped; fields are trimmed.
+/// positive. Lines starting with '#' are comments, blank lines are skipped; fields are trimmed;
+/// a UTF-8 byte-order mark is skipped.
 ///
 /// Header problems are InputError at the header line: an unknown or repeated column, a missing
 /// or second time column or position group, an incomplete group, no sd group without an assumed
