@@ -11,3 +11,4 @@ endfunction()
 
 attcal_benchmark(attitude_bench SOURCES attitude_bench.cpp LIBS attcal::attitude)
 attcal_benchmark(sensor_bench SOURCES sensor_bench.cpp LIBS attcal::io)
+attcal_benchmark(io_bench SOURCES io_bench.cpp LIBS attcal::io)
