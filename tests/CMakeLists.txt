@@ -35,7 +35,10 @@ attcal_test(io_positions_test SOURCES io/rtklib_pos_test.cpp io/nmea_positions_t
             LIBS attcal::io GeographicLib::GeographicLib)
 attcal_test(io_sensor_test SOURCES io/sensor_vectors_test.cpp io/sensor_real_test.cpp io/sensor_convention_test.cpp
             io/sensor_time_test.cpp io/sensor_csv_test.cpp io/sensor_correct_test.cpp LIBS attcal::io)
+attcal_test(trial_test SOURCES trial/epoch_assembly_test.cpp trial/attitude_run_test.cpp
+            LIBS attcal::trial)
 attcal_test(sim_test SOURCES sim/scenario_test.cpp sim/determinism_test.cpp sim/geometry_test.cpp
             sim/motion_test.cpp sim/noise_test.cpp sim/sensor_file_test.cpp sim/pos_format_test.cpp
             sim/survey_file_test.cpp
             LIBS attcal::sim tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+add_subdirectory(cli)

@@ -18,6 +18,7 @@ using Runner = std::function<int()>;
 Runner add_attitude_command(CLI::App& app);
 Runner add_run_command(CLI::App& app);
 Runner add_correct_command(CLI::App& app);
+Runner add_simulate_command(CLI::App& app);
 Runner add_demo_command(CLI::App& app);
 
 }  // namespace attcal::cli

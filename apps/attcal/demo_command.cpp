@@ -7,8 +7,8 @@
 #include <string>
 
 #include "attcal/io/survey.hpp"
-#include "attcal/trial/attitude_run.hpp"
 #include "attcal/trial/outputs.hpp"
+#include "attcal/trial/trial_run.hpp"
 #include "command.hpp"
 
 namespace attcal::cli {
@@ -24,13 +24,10 @@ Runner add_demo_command(CLI::App& app) {
   sub->add_option("--out", o->out, "Output folder")->capture_default_str();
   return [o]() {
     const io::Survey survey = io::read_survey((std::filesystem::path(o->data) / "survey.toml").string());
-    const trial::AttitudeRun run = trial::run_attitude(survey);
-    trial::write_attitude_outputs(run, o->out);
-    std::printf("attcal demo: %s\n", survey.path.c_str());
-    std::printf("  %zu GNSS epochs from %zu antennas, %zu solved\n", run.epochs.size(), survey.antennas.size(),
-                run.solved);
-    for (const auto& [reason, r] : run.rejected_epochs.reasons()) std::printf("  rejected: %zu %s\n", r.count, reason.c_str());
-    std::printf("  wrote %s/attitude.csv and summary.json\n", o->out.c_str());
+    const trial::TrialRun run = trial::run_trial(survey);
+    trial::write_trial_outputs(run, survey, o->out);
+    std::printf("%s", trial::trial_report_markdown(run, survey).c_str());
+    std::printf("Wrote %s/{attitude.csv,comparison.csv,summary.json,report.md}\n", o->out.c_str());
     return kExitOk;
   };
 }

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   add(&attcal::cli::add_attitude_command);
   add(&attcal::cli::add_run_command);
   add(&attcal::cli::add_correct_command);
+  add(&attcal::cli::add_simulate_command);
   add(&attcal::cli::add_demo_command);
 
   try {

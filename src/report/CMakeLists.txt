@@ -2,5 +2,6 @@ attcal_module(report
   SOURCES
     attitude_csv.cpp
     summary.cpp
-  DEPS attcal::attitude attcal::time attcal::core nlohmann_json::nlohmann_json
+    comparison_report.cpp
+  DEPS attcal::calibration attcal::attitude attcal::time attcal::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)

@@ -6,4 +6,5 @@ attcal_module(trial
     attitude_run.cpp
     accounting.cpp
     outputs.cpp
-  DEPS attcal::io attcal::report attcal::attitude attcal::geodesy attcal::time attcal::core)
+    trial_run.cpp
+  DEPS attcal::io attcal::report attcal::calibration attcal::attitude attcal::geodesy attcal::time attcal::core)
