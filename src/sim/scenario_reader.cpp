@@ -3,6 +3,7 @@
 // reported as "file:line: ...".
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <optional>
 #include <set>
 #include <toml++/toml.h>
@@ -323,6 +324,27 @@ void read_sensor(Section& root, SensorConfig& c) {
   s.finish();
 }
 
+/// The line of the key a validation message starts with ("route.legs[2].speed_kn = ..."; its
+/// indices 1-based as the messages write them), or 0 when the file does not hold that key (the
+/// value is a default).
+std::size_t line_of_message_key(const toml::table& root, std::string_view message) {
+  const std::string_view key = message.substr(0, message.find_first_of(" :"));
+  std::string path;
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    if (key[i] != '[') {
+      path += key[i];
+      continue;
+    }
+    const std::size_t close = key.find(']', i);
+    if (close == std::string_view::npos) return 0;
+    const int index = std::atoi(std::string(key.substr(i + 1, close - i - 1)).c_str());
+    path += fmt::format("[{}]", index - 1);
+    i = close;
+  }
+  const toml::node_view<const toml::node> node = root.at_path(path);
+  return node ? line_of(*node.node()) : 0;
+}
+
 }  // namespace
 
 Scenario read_scenario(const std::string& path) {
@@ -342,7 +364,7 @@ Scenario read_scenario(const std::string& path) {
   read_sensor(root, sc.sensor);
   root.finish();
   std::string why;
-  if (!sc.IsValid(&why)) throw InputError(path, 0, why);
+  if (!sc.IsValid(&why)) throw InputError(path, line_of_message_key(root_table, why), why);
   return sc;
 }
 

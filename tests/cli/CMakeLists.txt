@@ -27,3 +27,16 @@ attcal_cli_test(two_antennas 2 "two_antennas.toml:2: at least three antennas are
                 attitude ${bad}/two_antennas.toml)
 attcal_cli_test(missing_positions 2 "no_such_A1.pos: cannot open" attitude ${bad}/missing_positions.toml)
 attcal_cli_test(run_without_sensor 2 "no \\[sensor\\] section" run ${bad}/missing_positions.toml)
+
+# simulate: values out of range name the line of their key.
+attcal_cli_test(simulate_help 0 "scenario.*--out" simulate --help)
+attcal_cli_test(simulate_range 2 "scenario_duration.toml:3: trial.duration_s = -5 is outside \\(0, 86400\\]"
+                simulate ${bad}/scenario_duration.toml --out sim-bad)
+attcal_cli_test(simulate_leg 2 "scenario_leg_speed.toml:4: route.legs\\[2\\].speed_kn = 45 is outside"
+                simulate ${bad}/scenario_leg_speed.toml --out sim-bad)
+
+# The shipped demo: the whole chain, the report on stdout; the paper's sensor fails its nominal
+# accuracy, which --strict turns into exit code 3.
+set(demo ${PROJECT_SOURCE_DIR}/data/demo)
+attcal_cli_test(demo 0 "Table 2.*Table 3.*verdict.*FAIL.*GNSS epochs: 301.*9900 lines read" demo --out demo-out)
+attcal_cli_test(run_strict_fails 3 "" run ${demo}/survey.toml --out run-strict --strict --quiet)

@@ -191,7 +191,8 @@ struct Scenario {
 /// Reads a scenario file (TOML, docs/scenario.md). Keys left out keep their defaults; a list
 /// given (route legs, motion components, antennas) replaces the default list. Throws InputError
 /// "path:line: ..." for malformed TOML, an unknown key or a value of the wrong type, and
-/// "path: ..." for a value outside its range (IsValid).
+/// "path:line: ..." for a value outside its range (IsValid; the line of the offending key, or
+/// "path: ..." when the value is a default).
 Scenario read_scenario(const std::string& path);
 
 /// "pashr", "psxn", "tss1", "csv".
