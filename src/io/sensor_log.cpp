@@ -7,6 +7,7 @@
 #include "attcal/core/angle.hpp"
 #include "attcal/core/error.hpp"
 #include "attcal/io/text_file.hpp"
+#include "attcal/time/leap_seconds.hpp"
 #include "sensor_line.hpp"
 
 namespace attcal::io {
@@ -23,7 +24,7 @@ constexpr std::int64_t kHalfDayNs = Time::kNsPerDay / 2;
 class SampleClock {
  public:
   SampleClock(const SensorReadOptions& o, const std::string& source)
-      : source_(o.time_source), scale_(o.time_scale), has_date_(o.has_date) {
+      : source_(o.time_source), scale_(o.time_scale), has_date_(o.has_date), reference_(o.date_reference) {
     if (!has_date_) return;
     const bool in_range = o.month >= 1 && o.month <= 12 && o.day >= 1 && o.day <= 31;
     const Time t = Time::from_calendar({o.year, in_range ? o.month : 1, in_range ? o.day : 1, 0, 0, 0.0}, scale_);
@@ -33,6 +34,15 @@ class SampleClock {
                                       "-" + std::to_string(o.day));
     }
     day_ = t.day_number();
+  }
+
+  // Nanoseconds of the time of day on the day that puts it within 12 h of `near`.
+  static std::int64_t nearest_day(std::int64_t time_of_day_ns, const Time& near) {
+    std::int64_t ns = near.day_number() * Time::kNsPerDay + time_of_day_ns;
+    const std::int64_t d = ns - near.ns();
+    if (d > kHalfDayNs) ns -= Time::kNsPerDay;
+    if (d < -kHalfDayNs) ns += Time::kNsPerDay;
+    return ns;
   }
 
   // The sample's time, or the reason there is none.
@@ -51,14 +61,14 @@ class SampleClock {
     if (tagged.has_tag) {
       // The day that puts the time of day within 12 h of the tag: a tag just after midnight
       // dates a sentence of 23:59:59.9 to the day before.
-      std::int64_t ns = tagged.tag.day_number() * Time::kNsPerDay + r.time_of_day_ns;
-      const std::int64_t d = ns - tagged.tag.ns();
-      if (d > kHalfDayNs) ns -= Time::kNsPerDay;
-      if (d < -kHalfDayNs) ns += Time::kNsPerDay;
-      out = Time(ns, scale_);
+      out = Time(nearest_day(r.time_of_day_ns, tagged.tag), scale_);
       return {};
     }
-    if (!has_date_) return "no date";
+    if (!has_date_ && !started_) {
+      if (!reference_) return "no date";
+      const Time near = scale_ == TimeScale::utc ? to_utc(*reference_) : to_gpst(*reference_);
+      day_ = nearest_day(r.time_of_day_ns, near) / Time::kNsPerDay;
+    }
     if (started_ && r.time_of_day_ns < last_time_of_day_ns_ - kHalfDayNs) ++day_;  // midnight
     started_ = true;
     last_time_of_day_ns_ = r.time_of_day_ns;
@@ -70,6 +80,7 @@ class SampleClock {
   TimeSource source_;
   TimeScale scale_;
   bool has_date_;
+  std::optional<Time> reference_;
   std::int64_t day_ = 0;  // day number of untagged time-of-day sentences
   std::int64_t last_time_of_day_ns_ = 0;
   bool started_ = false;

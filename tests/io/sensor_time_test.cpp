@@ -130,6 +130,28 @@ TEST(SensorDate, UntaggedTimeOfDayRollsOverAtMidnight) {
   EXPECT_EQ(iso(log.samples[3], 2), "2015-01-01T00:00:00.50");
 }
 
+TEST(SensorDate, WithoutADateTheReferenceGivesTheNearestDay) {
+  // The GNSS data begin on 2015-01-01 00:00:10 GPST (= 23:59:53 UTC on 2014-12-31, 17 leap
+  // seconds then): a UTC log starting at 23:59:59.50 belongs to 2014-12-31 and rolls over.
+  SensorReadOptions o;
+  o.date_reference = Time::from_calendar({2015, 1, 1, 0, 0, 10.0}, TimeScale::gpst);
+  const SensorLog log = read(nmea("PASHR,235959.50,74.52,T,-1.63,1.51,,,,,") + "\n" +
+                                 nmea("PASHR,000000.50,74.52,T,-1.63,1.51,,,,,") + "\n",
+                             o);
+  ASSERT_EQ(log.samples.size(), 2u);
+  EXPECT_EQ(iso(log.samples[0], 2), "2014-12-31T23:59:59.50");
+  EXPECT_EQ(iso(log.samples[1], 2), "2015-01-01T00:00:00.50");
+  // A reference 11 h away still picks the day; tagged lines keep dating from their tags.
+  o.date_reference = Time::from_calendar({2014, 12, 31, 13, 0, 0.0}, TimeScale::utc);
+  EXPECT_EQ(iso(read(nmea("PASHR,235959.50,74.52,T,-1.63,1.51,,,,,") + "\n", o).samples.at(0), 2),
+            "2014-12-31T23:59:59.50");
+  o.date_reference = Time::from_calendar({2015, 1, 1, 11, 0, 0.0}, TimeScale::utc);
+  EXPECT_EQ(iso(read(nmea("PASHR,235959.50,74.52,T,-1.63,1.51,,,,,") + "\n", o).samples.at(0), 2),
+            "2014-12-31T23:59:59.50");
+  EXPECT_EQ(iso(read(nmea("PASHR,110000.00,74.52,T,-1.63,1.51,,,,,") + "\n", o).samples.at(0), 2),
+            "2015-01-01T11:00:00.00");
+}
+
 TEST(SensorDate, InvalidDateOptionIsAnInputError) {
   SensorReadOptions o;
   o.has_date = true;

@@ -22,7 +22,9 @@
 /// Time of each sample (TimeSource): the sentence's own time ($PASHR time of day, CSV time) or
 /// the logger's tag. Time-of-day sentences take their date from the logger tag of the same line
 /// (the day that puts the time within 12 h of the tag) or, untagged, from the options' date
-/// with midnight rollover (a step back of more than 12 h starts the next day).
+/// or, without one, from the day that puts the first such sentence within 12 h of the options'
+/// date reference (the trial's first GNSS epoch), in both cases with midnight rollover (a step
+/// back of more than 12 h starts the next day).
 ///
 /// Accounting: every line of the file is either used (it produced or contributed to a sample) or
 /// counted under a rejection reason: lines_read == lines_used + rejected.total(). A $PSXN,20 is
@@ -30,6 +32,7 @@
 /// CSV header is used. iXblue $PHTRO/$PHOCT are counted as "unsupported attitude sentence".
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -63,6 +66,9 @@ struct SensorReadOptions {
   /// Date for time-of-day sentences ($PASHR) on lines without a logger tag.
   bool has_date = false;
   int year = 0, month = 0, day = 0;
+  /// Without a date: a time within 12 h of the log's first untagged time-of-day sentence (on
+  /// any scale; taken to time_scale), from which that sentence takes its day.
+  std::optional<Time> date_reference;
   SensorConvention convention;
 };
 

@@ -32,7 +32,8 @@ struct TrialRun {
 /// The reader options a survey's [sensor] section asks for.
 io::SensorReadOptions sensor_read_options(const io::SensorSection& sensor);
 
-/// Runs the survey end to end. Throws InputError when the survey has no [sensor] section or an
+/// Runs the survey end to end. Time-of-day sentences on untagged lines take the survey's
+/// sensor date, or else the day of the first GNSS epoch (within 12 h). Throws InputError when the survey has no [sensor] section or an
 /// input cannot be read at all.
 TrialRun run_trial(const io::Survey& survey);
 
