@@ -80,13 +80,23 @@ void run(benchmark::State& state, int antennas, Solve solve) {
   state.SetItemsProcessed(state.iterations());
 }
 
+/// Linearisations per epoch, averaged over the benchmark's epochs.
+double mean_iterations(int antennas) {
+  const std::vector<EpochObservations> epochs = make_epochs(antennas, kEpochs);
+  double sum = 0.0;
+  for (const EpochObservations& obs : epochs) sum += solve_gauss_helmert(obs).iterations;
+  return sum / static_cast<double>(epochs.size());
+}
+
 void BM_GaussHelmert4FullCov(benchmark::State& state) {
   run(state, 4, [](const EpochObservations& obs) { return solve_gauss_helmert(obs); });
+  state.counters["iterations"] = mean_iterations(4);
 }
 BENCHMARK(BM_GaussHelmert4FullCov);
 
 void BM_GaussHelmert3(benchmark::State& state) {
   run(state, 3, [](const EpochObservations& obs) { return solve_gauss_helmert(obs); });
+  state.counters["iterations"] = mean_iterations(3);
 }
 BENCHMARK(BM_GaussHelmert3);
 

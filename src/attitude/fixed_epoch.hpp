@@ -11,6 +11,7 @@
 
 #include "attcal/attitude/observations.hpp"
 #include "attcal/attitude/rejection.hpp"
+#include "small_cholesky.hpp"
 
 namespace attcal::attitude::internal {
 
@@ -70,7 +71,8 @@ template <typename Matrix>
 bool symmetric_positive_definite(const Matrix& c) {
   const double scale = c.diagonal().cwiseAbs().maxCoeff();
   if ((c - c.transpose()).cwiseAbs().maxCoeff() > kSymmetryTolerance * scale) return false;
-  return Eigen::LLT<Matrix>(c).info() == Eigen::Success;
+  Matrix factor = c;
+  return cholesky_in_place(&factor);
 }
 
 /// Copies obs (whose shape check_shape has passed) into *epoch and applies the remaining checks,

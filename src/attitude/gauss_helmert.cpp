@@ -9,6 +9,7 @@
 #include "attcal/core/angle.hpp"
 #include "attcal/core/chi_square.hpp"
 #include "fixed_epoch.hpp"
+#include "small_cholesky.hpp"
 #include "wahba.hpp"
 
 namespace attcal::attitude {
@@ -63,18 +64,18 @@ void fill_m(const Eigen::Matrix3d& r, const Cov& cov_ll, const Cov& cov_bf, Cov*
   }
 }
 
-/// Data snooping (header: T_j = k^T E_j (E_j^T Q_k E_j)^-1 E_j^T k) over all antennas.
-template <int K, typename MLlt, typename MiA>
-OutlierTest snoop(const MLlt& m_llt, const MiA& mi_a, const Eigen::Matrix3d& n_inverse,
-                  const Eigen::Matrix<double, internal::kStackRows<K>, 1>& correlates, double outlier_significance) {
-  constexpr int D = internal::kStackRows<K>;
-  const Eigen::Index rows = correlates.rows();
-  using MatD = Eigen::Matrix<double, D, D>;
-  const MatD q = m_llt.solve(MatD::Identity(rows, rows)) - mi_a * n_inverse * mi_a.transpose();
-
+/// Data snooping (header: T_j = k^T E_j (E_j^T Q_k E_j)^-1 E_j^T k) over all antennas. The
+/// cofactor matrix of the correlates is Q_k = M^-1 - G N^-1 G^T with M^-1 = L^-T L^-1 and
+/// G = M^-1 A; only the 3x3 blocks E_j^T Q_k E_j are formed: for antenna j + 1 the diagonal block
+/// j, for antenna 1 (E_1 = [I; I; ...]) the sum of all blocks.
+template <typename MatD, typename MatD3, typename VecD>
+OutlierTest snoop(const MatD& l_inverse, const MatD3& g, const Eigen::Matrix3d& n_inverse, const VecD& correlates,
+                  double outlier_significance) {
+  const Eigen::Index baselines = correlates.rows() / 3;
   OutlierTest best;
   best.critical = critical_value(1.0 - outlier_significance, 3);
-  auto consider = [&](int antenna, const Eigen::Matrix3d& q_jj, const Eigen::Vector3d& k_j) {
+  auto consider = [&](int antenna, const auto& l_inverse_e, const Eigen::Matrix3d& g_e, const Eigen::Vector3d& k_j) {
+    const Eigen::Matrix3d q_jj = l_inverse_e.transpose().lazyProduct(l_inverse_e) - g_e * n_inverse * g_e.transpose();
     const Eigen::LLT<Eigen::Matrix3d> llt(q_jj);
     if (llt.info() != Eigen::Success) return;  // a bias the parameters absorb: not testable
     const double t = k_j.dot(llt.solve(k_j));
@@ -83,21 +84,26 @@ OutlierTest snoop(const MLlt& m_llt, const MiA& mi_a, const Eigen::Matrix3d& n_i
       best.statistic = t;
     }
   };
-  // Antenna 1: E_1 = [I; I; ...], so E_1^T Q E_1 sums every 3x3 block and E_1^T k every segment.
-  Eigen::Matrix3d q_sum = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d k_sum = Eigen::Vector3d::Zero();
-  for (Eigen::Index i = 0; i < rows / 3; ++i) {
-    for (Eigen::Index j = 0; j < rows / 3; ++j) q_sum += q.template block<3, 3>(3 * i, 3 * j);
-    k_sum += correlates.template segment<3>(3 * i);
+  Eigen::Matrix<double, MatD::RowsAtCompileTime, 3> l_inverse_e1 = l_inverse.template middleCols<3>(0);
+  Eigen::Matrix3d g_e1 = g.template middleRows<3>(0);
+  Eigen::Vector3d k_e1 = correlates.template segment<3>(0);
+  for (Eigen::Index j = 1; j < baselines; ++j) {
+    l_inverse_e1 += l_inverse.template middleCols<3>(3 * j);
+    g_e1 += g.template middleRows<3>(3 * j);
+    k_e1 += correlates.template segment<3>(3 * j);
   }
-  consider(0, q_sum, k_sum);
-  for (Eigen::Index i = 0; i < rows / 3; ++i) {
-    consider(static_cast<int>(i) + 1, q.template block<3, 3>(3 * i, 3 * i), correlates.template segment<3>(3 * i));
+  consider(0, l_inverse_e1, g_e1, k_e1);
+  for (Eigen::Index j = 0; j < baselines; ++j) {
+    consider(static_cast<int>(j) + 1, l_inverse.template middleCols<3>(3 * j), g.template middleRows<3>(3 * j),
+             correlates.template segment<3>(3 * j));
   }
   best.rejected = best.statistic > best.critical;
   return best;
 }
 
+/// The iterated adjustment (eq. 15-21), whitened by the Cholesky factor of M = B C B^T = L L^T:
+/// with [A' | w'] = L^-1 [A | w] the normal equations are N = A'^T A', dx = -N^-1 A'^T w', the
+/// correlates k = M^-1 (A dx + w) = L^-T (A' dx + w') and v^T P v = |A' dx + w'|^2.
 template <int K>
 GaussHelmertSolution adjust(const internal::FixedEpoch<K>& epoch, const GaussHelmertOptions& options) {
   constexpr int D = internal::kStackRows<K>;
@@ -110,39 +116,40 @@ GaussHelmertSolution adjust(const internal::FixedEpoch<K>& epoch, const GaussHel
   GaussHelmertSolution s;
   Eigen::Vector3d x = paper_angles_from_rotation(internal::wahba_rotation(epoch)).vector();
   Mat3K ll_adjusted = epoch.ll_m;
-  Eigen::Matrix<double, D, 4> aw(rows, 4);  // [A | w]
-  Eigen::Matrix<double, D, 4> mi_aw(rows, 4);
-  MatD m(rows, rows);
-  Eigen::LLT<MatD> m_llt(rows);
+  Eigen::Matrix<double, D, 4> aw(rows, 4);        // [A | w]
+  Eigen::Matrix<double, D, 4> white_aw(rows, 4);  // L^-1 [A | w]
+  MatD m(rows, rows);                             // M, then L in its lower triangle
   Eigen::LLT<Eigen::Matrix3d> n_llt;
   Eigen::Vector3d dx = Eigen::Vector3d::Zero();
-  VecD correlates = VecD::Zero(rows), rt_k(rows), v_ll = VecD::Zero(rows), v_bf = VecD::Zero(rows);
+  VecD white_misclosure(rows), correlates(rows), rt_k(rows), v_ll = VecD::Zero(rows), v_bf = VecD::Zero(rows);
 
   s.termination = Termination::max_iterations;
   for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
     const RotationDerivatives d = rotation_and_derivatives(PaperAngles::from_vector(x));
     fill_design<K>(d, ll_adjusted, epoch.ll_m, epoch.bf_m, &aw);
     fill_m(d.r, epoch.cov_ll_m2, epoch.cov_bf_m2, &m);
-    m_llt.compute(m);
-    if (m_llt.info() != Eigen::Success) {
+    if (!internal::cholesky_in_place(&m)) {
       s.rejection = Rejection::bad_covariance;  // C passed its check, so only rounding gets here
       return s;
     }
-    mi_aw = m_llt.solve(aw);
-    const Eigen::Matrix<double, 3, 4> at_mi_aw = aw.template leftCols<3>().transpose() * mi_aw;
-    n_llt.compute(at_mi_aw.template leftCols<3>());
+    white_aw = aw;
+    internal::forward_substitute(m, &white_aw);
+    const Eigen::Matrix<double, 3, 4> normal = white_aw.template leftCols<3>().transpose().lazyProduct(white_aw);
+    n_llt.compute(normal.template leftCols<3>());
     if (n_llt.info() != Eigen::Success) {
       s.rejection = Rejection::degenerate_geometry;
       return s;
     }
-    dx.noalias() = -n_llt.solve(at_mi_aw.col(3));
-    correlates.noalias() = mi_aw.template leftCols<3>() * dx;
-    correlates += mi_aw.col(3);
+    dx.noalias() = -n_llt.solve(normal.col(3));
+    white_misclosure.noalias() = white_aw.template leftCols<3>().lazyProduct(dx);
+    white_misclosure += white_aw.col(3);
+    correlates = white_misclosure;
+    internal::backward_substitute(m, &correlates);
     for (Eigen::Index i = 0; i < k; ++i) {
       rt_k.template segment<3>(3 * i).noalias() = d.r.transpose() * correlates.template segment<3>(3 * i);
     }
-    v_ll.noalias() = -epoch.cov_ll_m2 * rt_k;
-    v_bf.noalias() = epoch.cov_bf_m2 * correlates;
+    v_ll.noalias() = -epoch.cov_ll_m2.lazyProduct(rt_k);
+    v_bf.noalias() = epoch.cov_bf_m2.lazyProduct(correlates);
     ll_adjusted = epoch.ll_m + Eigen::Map<const Mat3K>(v_ll.data(), 3, k);
     x += dx;
     s.iterations = iteration;
@@ -162,15 +169,18 @@ GaussHelmertSolution adjust(const internal::FixedEpoch<K>& epoch, const GaussHel
   s.residuals_m.resize(2 * rows);
   s.residuals_m << v_ll, v_bf;
   s.redundancy = static_cast<int>(rows) - 3;
-  s.vtpv = correlates.dot(aw.template leftCols<3>() * dx + aw.col(3));
+  s.vtpv = white_misclosure.squaredNorm();
   s.variance_factor = s.vtpv / s.redundancy;
   s.global_test.statistic = s.vtpv;
   s.global_test.dof = s.redundancy;
   s.global_test.critical = critical_value(1.0 - options.significance, s.redundancy);
   s.global_test.passed = s.vtpv <= s.global_test.critical;
   if (k >= 3) {
-    s.outlier = snoop<K>(m_llt, mi_aw.template leftCols<3>(), s.covariance_rad2, correlates,
-                         options.outlier_significance);
+    MatD l_inverse = MatD::Identity(rows, rows);
+    internal::forward_substitute(m, &l_inverse);
+    Eigen::Matrix<double, D, 3> g = white_aw.template leftCols<3>();  // G = M^-1 A = L^-T A'
+    internal::backward_substitute(m, &g);
+    s.outlier = snoop(l_inverse, g, s.covariance_rad2, correlates, options.outlier_significance);
   }
   return s;
 }
