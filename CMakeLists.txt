@@ -16,26 +16,21 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake" "/usr/share/cmake/geographiclib")
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
 include(AttcalModule)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(GeographicLib REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(Threads REQUIRED)
-
-if(NOT TARGET GeographicLib::GeographicLib)
-  add_library(GeographicLib::GeographicLib UNKNOWN IMPORTED)
-  set_target_properties(GeographicLib::GeographicLib PROPERTIES
-    IMPORTED_LOCATION "${GeographicLib_LIBRARIES}"
-    INTERFACE_INCLUDE_DIRECTORIES "${GeographicLib_INCLUDE_DIRS}")
-endif()
+include(AttcalGeographicLib)
 
 add_subdirectory(src)
 add_subdirectory(apps/attcal)
+include(AttcalInstall)
+include(AttcalPackage)
 
 if(ATTCAL_BUILD_TESTS)
   enable_testing()

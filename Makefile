@@ -3,7 +3,7 @@
 PRESET ?= release
 BUILD_DIR := $(if $(filter release,$(PRESET)),build,build-$(PRESET))
 
-.PHONY: deps build demo test bench clean
+.PHONY: deps build demo test bench package package-check clean
 
 deps:
 	@scripts/install-deps.sh
@@ -17,6 +17,14 @@ demo: build
 
 test: build
 	ctest --preset $(PRESET)
+
+# Debian packages attcal and attcal-dev in $(BUILD_DIR)/ (CPack).
+package: build
+	cd $(BUILD_DIR) && cpack
+
+# Installs the packages with apt-get, runs the installed demo, removes them (CI; needs root or sudo).
+package-check: build
+	scripts/check-package.sh $(BUILD_DIR)
 
 bench: build
 	bench/run.sh $(BUILD_DIR)

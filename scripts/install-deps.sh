@@ -8,6 +8,7 @@ packages=(
   cmake ninja-build g++ make
   libeigen3-dev libgeographiclib-dev libfmt-dev nlohmann-json3-dev libtomlplusplus-dev libcli11-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
+  pkg-config dpkg-dev file
 )
 
 missing=()

@@ -43,3 +43,10 @@ attcal_test(sim_test SOURCES sim/scenario_test.cpp sim/determinism_test.cpp sim/
             LIBS attcal::sim tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 attcal_test(e2e_test SOURCES e2e/simulated_trial_test.cpp LIBS attcal::trial attcal::sim attcal::geodesy)
 add_subdirectory(cli)
+
+# The installed tree: CMake package (shared and static), pkg-config, and the installed demo.
+add_test(NAME package.install_and_consume
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package-check -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check.cmake)
+set_tests_properties(package.install_and_consume PROPERTIES LABELS package TIMEOUT 600)

@@ -1,4 +1,24 @@
 add_executable(attcal main.cpp attitude_command.cpp run_command.cpp correct_command.cpp simulate_command.cpp demo_command.cpp)
+target_sources(attcal PRIVATE data_dir.cpp man_page.cpp)
 target_link_libraries(attcal PRIVATE attcal::trial attcal::sim attcal::io CLI11::CLI11 attcal_build_flags)
-# The demo data ships with the source; the installed layout is handled by the packaging.
-target_compile_definitions(attcal PRIVATE ATTCAL_DEMO_DIR="${PROJECT_SOURCE_DIR}/data/demo")
+install(TARGETS attcal RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+
+# The build tree mirrors the installed layout for the data the executable reads (data_dir.hpp):
+# <folder of the executable>/../share/attcal.
+file(GLOB_RECURSE attcal_data CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/demo/* ${PROJECT_SOURCE_DIR}/data/scenarios/*)
+set(data_mirror ${CMAKE_CURRENT_BINARY_DIR}/../share/attcal)
+add_custom_command(OUTPUT ${data_mirror}/.stamp
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/data/demo ${data_mirror}/demo
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/data/scenarios ${data_mirror}/scenarios
+  COMMAND ${CMAKE_COMMAND} -E touch ${data_mirror}/.stamp
+  DEPENDS ${attcal_data} COMMENT "Data beside the executable")
+add_custom_target(attcal_data ALL DEPENDS ${data_mirror}/.stamp)
+
+# Manual pages from the CLI definitions (man_page.hpp).
+set(man_dir ${PROJECT_BINARY_DIR}/man)
+add_custom_command(OUTPUT ${man_dir}/attcal.1
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${man_dir}
+  COMMAND attcal --man-pages ${man_dir}
+  DEPENDS attcal COMMENT "Manual pages")
+add_custom_target(attcal_man ALL DEPENDS ${man_dir}/attcal.1)
+install(DIRECTORY ${man_dir}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime)

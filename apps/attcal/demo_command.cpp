@@ -10,12 +10,13 @@
 #include "attcal/trial/outputs.hpp"
 #include "attcal/trial/trial_run.hpp"
 #include "command.hpp"
+#include "data_dir.hpp"
 
 namespace attcal::cli {
 
 Runner add_demo_command(CLI::App& app) {
   struct Options {
-    std::string data = ATTCAL_DEMO_DIR;
+    std::string data = (data_dir() / "demo").lexically_normal().string();
     std::string out = "attcal-demo-out";
   };
   auto o = std::make_shared<Options>();

@@ -40,3 +40,10 @@ attcal_cli_test(simulate_leg 2 "scenario_leg_speed.toml:4: route.legs\\[2\\].spe
 set(demo ${PROJECT_SOURCE_DIR}/data/demo)
 attcal_cli_test(demo 0 "Table 2.*Table 3.*verdict.*FAIL.*GNSS epochs: 301.*9900 lines read" demo --out demo-out)
 attcal_cli_test(run_strict_fails 3 "" run ${demo}/survey.toml --out run-strict --strict --quiet)
+
+# Version from one place; manual pages from the same definitions as --help.
+attcal_cli_test(version 0 "^attcal [0-9]+\\.[0-9]+\\.[0-9]+" --version)
+add_test(NAME cli.man_pages
+         COMMAND ${CMAKE_COMMAND} -DATTCAL=$<TARGET_FILE:attcal> -DMAN_DIR=${PROJECT_BINARY_DIR}/man
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/man_pages.cmake)
+set_tests_properties(cli.man_pages PROPERTIES LABELS cli)
