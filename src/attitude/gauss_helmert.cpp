@@ -124,6 +124,7 @@ GaussHelmertSolution adjust(const internal::FixedEpoch<K>& epoch, const GaussHel
   VecD white_misclosure(rows), correlates(rows), rt_k(rows), v_ll = VecD::Zero(rows), v_bf = VecD::Zero(rows);
 
   s.termination = Termination::max_iterations;
+  double previous_step = 0.0;
   for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
     const RotationDerivatives d = rotation_and_derivatives(PaperAngles::from_vector(x));
     fill_design<K>(d, ll_adjusted, epoch.ll_m, epoch.bf_m, &aw);
@@ -157,7 +158,12 @@ GaussHelmertSolution adjust(const internal::FixedEpoch<K>& epoch, const GaussHel
       s.termination = Termination::non_finite;
       return s;
     }
-    if (dx.norm() < options.tolerance_rad) {
+    // Distance still to go (GaussHelmertOptions::tolerance_rad): |x_k - x*| <= rho / (1 - rho) |dx_k|.
+    const double step = dx.norm();
+    const double rate = iteration > 1 && previous_step > 0.0 ? 2.0 * step / previous_step : 1.0;
+    const bool bound_met = rate < 1.0 && step * rate / (1.0 - rate) < options.tolerance_rad;
+    previous_step = step;
+    if (step < options.tolerance_rad || bound_met) {
       s.termination = Termination::converged;
       break;
     }

@@ -190,12 +190,33 @@ TEST(GaussHelmert, CovarianceIsSymmetricPositiveDefiniteAndScaleEquivariant) {
   EXPECT_ANGLE_NEAR(a.angles.h_rad, b.angles.h_rad, 1e-6);
 }
 
+TEST(GaussHelmert, TheDefaultToleranceLeavesTheFixedPointUnchanged) {
+  // The convergence test's bound on the remaining distance holds: the angles are within the
+  // default tolerance (1e-10 rad, 2e-5") of where an iteration run until |dx| < 1e-15 rad ends,
+  // across noise levels from GNSS-fixed to float; covariance and v^T P v agree to 1e-6.
+  std::mt19937 rng(31);
+  for (const double sigma_m : {2e-3, 2e-2, 1e-1}) {
+    const testing::FullCovariance cov = full_covariance(rng, 4, sigma_m, 5e-3);
+    GaussHelmertOptions tight;
+    tight.tolerance_rad = 1e-15;
+    tight.max_iterations = 50;
+    for (int trial = 0; trial < 50; ++trial) {
+      const EpochObservations obs = with_noise(noiseless_epoch(degrees(-30, 1, 2), table1_bf(4), cov.ll_m2, cov.bf_m2), rng);
+      const GaussHelmertSolution a = solve_gauss_helmert(obs), b = solve_gauss_helmert(obs, tight);
+      ASSERT_TRUE(a.ok() && b.ok());
+      EXPECT_LT((a.angles.vector() - b.angles.vector()).norm(), GaussHelmertOptions{}.tolerance_rad) << sigma_m;
+      EXPECT_LT((a.covariance_rad2 - b.covariance_rad2).norm(), 1e-6 * b.covariance_rad2.norm()) << sigma_m;
+      EXPECT_NEAR(a.vtpv, b.vtpv, 1e-6 * b.vtpv + 1e-12) << sigma_m;
+    }
+  }
+}
+
 TEST(GaussHelmert, StopsAtMaxIterationsAndReportsTheLastIterate) {
   std::mt19937 rng(8);
   const testing::FullCovariance cov = full_covariance(rng, 4, 2e-3, 5e-3);
   const EpochObservations obs = with_noise(noiseless_epoch(degrees(-30, 1, 2), table1_bf(4), cov.ll_m2, cov.bf_m2), rng);
   GaussHelmertOptions options;
-  options.max_iterations = 1;  // the first step from the closed form is far above 1e-10 rad
+  options.max_iterations = 1;  // the first step from the closed form is far above the tolerance
   const GaussHelmertSolution s = solve_gauss_helmert(obs, options);
   EXPECT_EQ(s.rejection, Rejection::none);
   EXPECT_EQ(s.termination, Termination::max_iterations);

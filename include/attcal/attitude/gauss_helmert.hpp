@@ -82,7 +82,12 @@ struct GaussHelmertOptions {
   /// Most linearisations (each one computes one dx); >= 1. Three suffice from the closed-form
   /// start with GNSS-grade data.
   int max_iterations = 10;
-  /// Convergence when the Euclidean norm of dx is below this (radians; 1e-10 rad = 2e-5").
+  /// Convergence when the remaining distance to the fixed point is below this (radians;
+  /// 1e-10 rad = 2e-5"): when |dx| is, or when the a-posteriori bound of a linearly converging
+  /// iteration, rho / (1 - rho) |dx|, is, with the rate rho taken as twice the observed ratio
+  /// |dx_k| / |dx_k-1| (a two-step estimate of it, given a safety factor) and below 1. The rate
+  /// is about the noise over the baseline length (1e-4 for GNSS-fixed data), so the bound usually
+  /// ends the iteration at its second step where |dx| < 1e-10 would take a third.
   double tolerance_rad = 1e-10;
   /// Probability of rejecting a correct model in the global test, in (0, 1).
   double significance = 0.05;
@@ -94,7 +99,7 @@ struct GaussHelmertOptions {
 };
 
 enum class Termination {
-  converged,       ///< |dx| < tolerance_rad
+  converged,       ///< the remaining distance to the fixed point is below tolerance_rad
   max_iterations,  ///< max_iterations reached; the last iterate is reported
   non_finite,      ///< an iterate became NaN or infinite; nothing is reported
 };
