@@ -41,7 +41,7 @@ attcal_test(sim_test SOURCES sim/scenario_test.cpp sim/determinism_test.cpp sim/
             sim/motion_test.cpp sim/noise_test.cpp sim/sensor_file_test.cpp sim/pos_format_test.cpp
             sim/survey_file_test.cpp
             LIBS attcal::sim tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
-attcal_test(e2e_test SOURCES e2e/simulated_trial_test.cpp LIBS attcal::trial attcal::sim attcal::geodesy)
+attcal_test(e2e_test SOURCES e2e/simulated_trial_test.cpp e2e/field_check_test.cpp LIBS attcal::trial attcal::sim attcal::geodesy)
 add_subdirectory(cli)
 
 # The installed tree: CMake package (shared and static), pkg-config, and the installed demo.
