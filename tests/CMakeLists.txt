@@ -29,6 +29,9 @@ attcal_test(attitude_test SOURCES attitude/conventions_test.cpp attitude/direct_
             LIBS attcal::attitude)
 attcal_test(calibration_test SOURCES calibration/alignment_test.cpp calibration/comparison_test.cpp
             calibration/dms_test.cpp calibration/statistics_test.cpp LIBS attcal::calibration)
+attcal_test(calibration_diagnostics_test SOURCES calibration/autocorrelation_test.cpp
+            calibration/correction_uncertainty_test.cpp calibration/latency_test.cpp calibration/misalignment_test.cpp
+            LIBS attcal::calibration)
 attcal_test(io_test SOURCES io/nmea_sentence_test.cpp io/text_file_test.cpp io/survey_test.cpp LIBS attcal::io)
 attcal_test(io_positions_test SOURCES io/rtklib_pos_test.cpp io/nmea_positions_test.cpp io/position_csv_test.cpp
             io/position_real_data_test.cpp io/position_accounting_test.cpp
@@ -42,6 +45,8 @@ attcal_test(sim_test SOURCES sim/scenario_test.cpp sim/determinism_test.cpp sim/
             sim/survey_file_test.cpp
             LIBS attcal::sim tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 attcal_test(e2e_test SOURCES e2e/simulated_trial_test.cpp e2e/field_check_test.cpp LIBS attcal::trial attcal::sim attcal::geodesy)
+attcal_test(diagnostics_test SOURCES diagnostics/latency_misalignment_test.cpp diagnostics/correction_coverage_test.cpp
+            LIBS attcal::trial attcal::sim)
 add_subdirectory(cli)
 
 # The installed tree: CMake package (shared and static), pkg-config, and the installed demo.

@@ -3,5 +3,6 @@ attcal_module(report
     attitude_csv.cpp
     summary.cpp
     comparison_report.cpp
+    diagnostics_report.cpp
   DEPS attcal::calibration attcal::attitude attcal::time attcal::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)

@@ -8,6 +8,7 @@
 #include "attcal/core/error.hpp"
 #include "attcal/report/attitude_csv.hpp"
 #include "attcal/report/comparison_report.hpp"
+#include "attcal/report/diagnostics_report.hpp"
 #include "attcal/trial/accounting.hpp"
 
 namespace attcal::trial {
@@ -49,6 +50,7 @@ nlohmann::json trial_summary(const TrialRun& run) {
                              {"rejected_first", sensor["rejected_first"]}, {"file", run.sensor_lines.file},
                              {"unchecked", run.sensor_lines.unchecked}};
   report::add_comparison_json(run.comparison, summary);
+  report::add_diagnostics_json(run.diagnostics, summary);
   summary["position_lines"] = position_lines_json(run.attitude);
   return summary;
 }
@@ -58,6 +60,7 @@ std::string trial_report_markdown(const TrialRun& run, const io::Survey& survey)
   md += "Survey `" + survey.path + "`: " + std::to_string(survey.antennas.size()) + " antennas, sensor log `" +
         run.sensor_lines.file + "`.\n\n";
   md += report::comparison_markdown(run.comparison);
+  md += report::diagnostics_markdown(run.diagnostics);
   std::vector<report::InputAccount> inputs = position_accounts(run.attitude);
   inputs.push_back(run.sensor_lines);
   md += report::accounting_markdown(run.epochs, inputs);

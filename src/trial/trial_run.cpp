@@ -5,6 +5,8 @@
 #include "attcal/core/error.hpp"
 #include "attcal/time/leap_seconds.hpp"
 #include "attcal/trial/accounting.hpp"
+#include "attcal/trial/epoch_assembly.hpp"
+#include "attcal/trial/epoch_observations.hpp"
 
 namespace attcal::trial {
 
@@ -35,7 +37,47 @@ io::SensorReadOptions sensor_read_options(const io::SensorSection& s) {
   return o;
 }
 
-TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::SensorSection& options) {
+std::vector<Eigen::MatrixXd> survey_sensitivities(const AttitudeRun& run, const SurveyErrorModel& model) {
+  std::vector<Eigen::MatrixXd> out;
+  const AssembledEpochs assembled = assemble_epochs(run.positions, model.max_time_offset_s);
+  const bool rebuildable = assembled.epochs.size() == run.epochs.size();
+  const std::size_t antennas = run.geometry.bf_m.size();
+  const auto columns = static_cast<Eigen::Index>(3 * (antennas - 1));
+  for (std::size_t i = 0; i < run.epochs.size(); ++i) {
+    const attitude::EpochAttitude& e = run.epochs[i];
+    if (!e.solved) continue;
+    out.emplace_back();
+    if (!rebuildable) continue;
+    // The antennas solve_epoch used: those at min_quality, less the one data snooping removed.
+    const GnssEpoch& g = assembled.epochs[i];
+    std::vector<std::size_t> use;
+    for (std::size_t a = 0; a < g.antenna.size(); ++a) {
+      const io::PositionRecord* r = g.antenna[a];
+      if (r == nullptr || static_cast<int>(r->quality) > static_cast<int>(model.solve.min_quality)) continue;
+      if (!e.excluded_antenna.empty() && run.geometry.names[a] == e.excluded_antenna) continue;
+      use.push_back(a);
+    }
+    if (use.size() != static_cast<std::size_t>(e.antennas) || use.empty() || use.front() != 0) continue;
+    std::vector<const io::PositionRecord*> records;
+    std::vector<Eigen::Vector3d> bf;
+    for (std::size_t a : use) {
+      records.push_back(g.antenna[a]);
+      bf.push_back(run.geometry.bf_m[a]);
+    }
+    const attitude::EpochObservations obs =
+        epoch_observations(records, bf, run.geometry.survey_sigma_m, model.solve.covariance);
+    const Eigen::MatrixXd j = calibration::survey_sensitivity(obs, attitude::to_paper(e.attitude));
+    Eigen::MatrixXd full = Eigen::MatrixXd::Zero(3, columns);
+    for (std::size_t p = 1; p < use.size(); ++p) {
+      full.middleCols(static_cast<Eigen::Index>(3 * (use[p] - 1)), 3) = j.middleCols(static_cast<Eigen::Index>(3 * (p - 1)), 3);
+    }
+    out.back() = std::move(full);
+  }
+  return out;
+}
+
+TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::SensorSection& options,
+                        const std::optional<SurveyErrorModel>& survey_error) {
   TrialRun run;
   run.attitude = std::move(attitude);
   run.sensor = std::move(sensor);
@@ -76,6 +118,16 @@ TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::Se
   run.sensor_lines.rejected = run.sensor.rejected;
   run.sensor_lines.rejected.merge(alignment.samples_skipped);
   run.sensor_lines.unchecked = run.sensor.unchecked;
+
+  calibration::GnssSeries series;
+  series.time = solved_times;
+  for (const attitude::EpochAttitude* e : solved) series.attitude.push_back(e->attitude);
+  std::optional<calibration::SurveyPropagation> propagation;
+  if (survey_error) {
+    propagation = calibration::SurveyPropagation{survey_sensitivities(run.attitude, *survey_error),
+                                                 run.attitude.geometry.survey_sigma_m};
+  }
+  run.diagnostics = calibration::diagnose_sensor(series, samples, align_options, propagation ? &*propagation : nullptr);
   return run;
 }
 
@@ -86,7 +138,8 @@ TrialRun run_trial(const io::Survey& survey) {
   // Without a date in the survey, time-of-day sentences are dated from the GNSS data.
   if (!options.has_date && !attitude.epochs.empty()) options.date_reference = attitude.epochs.front().time;
   io::SensorLog sensor = io::read_sensor_log(survey.sensor->file, options);
-  return compare_sensor(std::move(attitude), std::move(sensor), *survey.sensor);
+  return compare_sensor(std::move(attitude), std::move(sensor), *survey.sensor,
+                        SurveyErrorModel{solve_options(survey), survey.gnss.max_time_offset_s});
 }
 
 }  // namespace attcal::trial

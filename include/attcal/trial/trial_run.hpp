@@ -5,15 +5,18 @@
 /// time -> alignment at the GNSS epochs -> comparison (the paper's Tables 2 and 3), with the
 /// accounting of every epoch and line.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "attcal/calibration/alignment.hpp"
 #include "attcal/calibration/comparison.hpp"
+#include "attcal/calibration/sensor_diagnostics.hpp"
 #include "attcal/io/sensor_log.hpp"
 #include "attcal/io/survey.hpp"
 #include "attcal/report/summary.hpp"
 #include "attcal/trial/attitude_run.hpp"
+#include "attcal/trial/solve_epoch.hpp"
 
 namespace attcal::trial {
 
@@ -27,6 +30,17 @@ struct TrialRun {
   report::EpochAccount epochs;
   /// lines == used + rejected.total(); samples the alignment skipped are moved to rejected.
   report::InputAccount sensor_lines;
+  /// Latency, mounting misalignment and correction uncertainty (calibration/sensor_diagnostics.hpp),
+  /// over the solved epochs (GPST) and the sensor on GPST.
+  calibration::SensorDiagnostics diagnostics;
+};
+
+/// What compare_sensor needs to propagate the BF survey error into the corrections (the
+/// systematic part of correction_uncertainty.hpp): the estimator settings the attitude run was
+/// solved with, to rebuild each solved epoch's observations exactly.
+struct SurveyErrorModel {
+  SolveOptions solve;
+  double max_time_offset_s = 0.005;  ///< the survey's gnss.max_time_offset_s, s
 };
 
 /// The reader options a survey's [sensor] section asks for.
@@ -38,7 +52,14 @@ io::SensorReadOptions sensor_read_options(const io::SensorSection& sensor);
 TrialRun run_trial(const io::Survey& survey);
 
 /// Compares a sensor log already read with an attitude run (the library entry point under
-/// run_trial, also for logs that come from elsewhere).
-TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::SensorSection& options);
+/// run_trial, also for logs that come from elsewhere). Without `survey_error` the systematic
+/// part of the correction uncertainty is unknown (NaN).
+TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::SensorSection& options,
+                        const std::optional<SurveyErrorModel>& survey_error = std::nullopt);
+
+/// Per solved epoch of `run` (in order), J = d(marine attitude)/d(BF coordinates of antennas
+/// 2..n), rad/m (calibration::survey_sensitivity), mapped onto all antennas but the first; an
+/// empty matrix where the epoch cannot be rebuilt.
+std::vector<Eigen::MatrixXd> survey_sensitivities(const AttitudeRun& run, const SurveyErrorModel& model);
 
 }  // namespace attcal::trial

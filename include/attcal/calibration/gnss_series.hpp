@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// @file
+/// The GNSS attitude as a time series (the solved epochs of a trial, in time order) and the
+/// attitude sensor aligned to it at a chosen latency: the input every diagnostic beyond the
+/// paper's Table 3 works on (latency.hpp, misalignment.hpp, correction_uncertainty.hpp).
+///
+/// Angles are marine (conventions.hpp), radians; differences sensor - GNSS with the heading
+/// wrapped to (-pi, pi], NaN where an angle is absent, exactly as in comparison.hpp.
+
+#include <Eigen/Core>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "attcal/attitude/conventions.hpp"
+#include "attcal/attitude/sample.hpp"
+#include "attcal/calibration/alignment.hpp"
+#include "attcal/time/time.hpp"
+
+namespace attcal::calibration {
+
+/// Solved GNSS epochs, strictly increasing times on one scale (GPST in a trial).
+struct GnssSeries {
+  std::vector<Time> time;
+  std::vector<attitude::MarineAttitude> attitude;  ///< marine, radians
+
+  std::size_t size() const { return time.size(); }
+};
+
+/// The sensor at every epoch of a series.
+struct AlignedSeries {
+  std::vector<std::optional<AlignedSample>> sensor;  ///< nullopt where not aligned
+  /// (heading, pitch, roll) of sensor - GNSS, radians; NaN where absent or not aligned.
+  std::vector<Eigen::Vector3d> difference;
+};
+
+/// sensor - GNSS for one epoch (heading wrapped to (-pi, pi]); NaN where either angle is absent.
+Eigen::Vector3d attitude_difference(const AlignedSample& sensor, const attitude::MarineAttitude& gnss);
+
+/// Aligns the sensor (stamps on the series' scale, in stamp order) to the series with `options`
+/// (its latency_s is the one tried) and differences it. Throws as align() does.
+AlignedSeries align_series(const GnssSeries& series, std::span<const attitude::AttitudeSample> sensor,
+                           const AlignOptions& options);
+
+/// Angular rates of the GNSS attitude by central differences (rad/s, marine angles: heading
+/// rate clockwise positive), at each epoch of the series:
+///     rate_k = (x_{k+1} - x_{k-1}) / (t_{k+1} - t_{k-1}),
+/// the heading difference unwrapped (wrapped to (-pi, pi]) so that a turn across north is a
+/// small rate. nullopt where either neighbour is missing: the first and last epochs, and every
+/// epoch with a spacing to a neighbour above 1.5 times the series' median spacing (a rejected
+/// epoch or a gap between them). The central difference of a sinusoid of angular frequency w is
+/// low by the factor sin(w dt) / (w dt) (dt the spacing): 0.5 % at w dt = 0.17 (a 7.5 s roll
+/// period at 5 Hz), 11 % at 1 Hz; latency.hpp iterates so that this error does not bias the
+/// estimate.
+std::vector<std::optional<Eigen::Vector3d>> attitude_rates(const GnssSeries& series);
+
+}  // namespace attcal::calibration

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// @file
+/// The mounting misalignment: the rotation between the sensor's frame S and the GNSS body frame
+/// BF, estimated on SO(3) from every compared epoch, with its covariance, stated as the three
+/// mounting angles an acquisition system takes.
+///
+/// Model. With R_g the GNSS attitude (LL -> BF, conventions.hpp) and R_s the sensor's (LL -> S),
+///     R_s = R_mis R_g,          R_mis = R(mounting angles) (LL -> BF convention applied BF -> S),
+/// the sensor model of the simulator (scenario.hpp). The mounting angles are the marine angles
+/// of R_mis: what the sensor would read with the vessel level and heading north (at any level
+/// heading the sensor reads pitch and roll = the mounting pitch and roll, heading = true heading
+/// + mounting heading): heading clockwise positive, pitch bow up, roll starboard down
+/// (FORMATS.md §6: the Kongsberg/POS MV form, rotations positive clockwise about forward,
+/// starboard, down axes). Sign for entry: the value a system SUBTRACTS from the sensor (or a
+/// Qinsy-style offset to ADD is minus these), see docs/diagnostics.md.
+///
+/// Why not three angle means: a rotation about one axis moves the other angles with the motion
+/// (a heading misalignment m turns roll into pitch, d_pitch ~ -m * roll, at every roll), so
+/// per-angle means miss it and leave it in the standard deviations. A constant sensor bias of
+/// the angles and a mounting rotation differ only through that coupling: the rotation absorbs
+/// any constant offset; what it cannot explain stays in the residuals.
+///
+/// Estimation.
+///  1. Start: the chordal mean of E_k = R_s,k R_g,k^T projected onto SO(3) by the SVD,
+///     R0 = U diag(1, 1, det(U V^T)) V^T (Moakher 2002, "Means and averaging in the group of
+///     rotations", SIAM J. Matrix Anal. Appl. 24(1), sec. 3.3). A sensor without heading takes the
+///     GNSS heading here.
+///  2. Gauss-Newton on so(3): R_mis = exp([delta]x) R_hat (left perturbation, sensor frame),
+///     residuals in the sensor's own angles, r_{a,k} = x_{a,k}^sensor - angle_a(R_mis R_g,k)
+///     (heading wrapped), weighted per angle by 1 / s_a^2 (s_a^2 the angle's residual variance,
+///     re-estimated each iteration): the sensor's noise lives in its angles, very unequal between
+///     heading and pitch/roll. Jacobians by central differences (step 1e-7 rad). Stops when
+///     |delta| < 1e-12 rad or after 20 steps.
+///  3. Covariance: the HAC (Newey-West) sandwich H^-1 S H^-1, H = sum_k J_k^T W J_k, S from
+///     the scores g_k = J_k^T W r_k with Bartlett weights and bandwidth the largest Geyer
+///     truncation lag of the three score components (autocorrelation.hpp); mapped from delta to
+///     the mounting angles by the numerical Jacobian of the angles of exp([delta]x) R_hat.
+///
+/// Explained spread: per angle, the population std of the differences sensor - GNSS about their
+/// mean (std_before) and of the residuals after the rotation (std_after), over the same epochs.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "attcal/attitude/conventions.hpp"
+#include "attcal/calibration/alignment.hpp"
+
+namespace attcal::calibration {
+
+struct MisalignmentEstimate {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+  bool ok = false;
+  std::string why;  ///< when not ok
+  std::size_t epochs = 0;
+  int iterations = 0;
+  std::size_t bandwidth = 0;  ///< HAC bandwidth, epochs
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< R_mis (BF -> S)
+  /// Mounting angles (marine: heading clockwise, pitch bow up, roll starboard down), radians,
+  /// heading in (-pi, pi].
+  attitude::MarineAttitude angles{kNaN, kNaN, kNaN};
+  Eigen::Matrix3d covariance_rad2 = Eigen::Matrix3d::Constant(kNaN);  ///< of (heading, pitch, roll)
+  Eigen::Vector3d sd_rad = Eigen::Vector3d::Constant(kNaN);
+  /// Per angle (heading, pitch, roll): std of sensor - GNSS about the mean, and of the residuals
+  /// after the rotation, radians (NaN where the sensor lacks the angle).
+  Eigen::Vector3d std_before_rad = Eigen::Vector3d::Constant(kNaN);
+  Eigen::Vector3d std_after_rad = Eigen::Vector3d::Constant(kNaN);
+};
+
+/// Estimates R_mis from epochs k: GNSS attitude gnss[k] (marine, radians), the sensor aligned to
+/// it sensor[k] (nullopt: not compared) and the epoch's grid index (autocorrelation.hpp,
+/// strictly increasing). Needs pitch and roll from the sensor; at least 10 compared epochs.
+MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttitude> gnss,
+                                           std::span<const std::optional<AlignedSample>> sensor,
+                                           std::span<const std::int64_t> grid_index);
+
+/// The sensor's angles predicted for GNSS attitude `gnss` through mounting rotation r_mis
+/// (marine, radians): the angles of r_mis R(gnss).
+attitude::MarineAttitude predicted_sensor(const Eigen::Matrix3d& r_mis, const attitude::MarineAttitude& gnss);
+
+}  // namespace attcal::calibration

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// @file
+/// The diagnostics beyond the paper's Table 3, run together on one trial:
+///   latency (latency.hpp) at the configured latency;
+///   mounting misalignment (misalignment.hpp) on the sensor re-aligned at the configured latency
+///     plus the estimated one (when the estimate is ok), so that the lag's -tau * rate terms do
+///     not sit in its residuals;
+///   correction uncertainty (correction_uncertainty.hpp) of Table 3's corrections, i.e. of the
+///     differences at the configured latency, exactly the ones comparison.hpp averages.
+
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "attcal/attitude/sample.hpp"
+#include "attcal/calibration/alignment.hpp"
+#include "attcal/calibration/correction_uncertainty.hpp"
+#include "attcal/calibration/gnss_series.hpp"
+#include "attcal/calibration/latency.hpp"
+#include "attcal/calibration/misalignment.hpp"
+
+namespace attcal::calibration {
+
+/// How the survey's BF error reaches each epoch of the series.
+struct SurveyPropagation {
+  /// Per epoch of the series: J_k (survey_sensitivity) with one column per coordinate of every
+  /// antenna but the first (x, y, z of antenna 2, then 3, ...), zero columns for antennas the
+  /// epoch did not use; rad/m. An empty matrix where unknown.
+  std::vector<Eigen::MatrixXd> sensitivity;
+  double sigma_m = 0.0;  ///< survey precision of each BF coordinate (1 sigma), m
+};
+
+struct SensorDiagnostics {
+  LatencyEstimate latency;
+  MisalignmentEstimate misalignment;
+  CorrectionUncertainty uncertainty;
+  bool has_systematic = false;  ///< the systematic part was propagated (else it is NaN)
+};
+
+/// Runs the three diagnostics. sensor: stamps on the series' scale, in stamp order; configured:
+/// the survey's latency_s and max_gap_s; survey: nullptr when the propagation is not known.
+SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::span<const attitude::AttitudeSample> sensor,
+                                  const AlignOptions& configured, const SurveyPropagation* survey);
+
+}  // namespace attcal::calibration

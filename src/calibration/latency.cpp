@@ -1,0 +1,209 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/calibration/latency.hpp"
+
+#include <cmath>
+
+#include "attcal/calibration/autocorrelation.hpp"
+#include "attcal/core/error.hpp"
+
+namespace attcal::calibration {
+namespace {
+
+constexpr std::size_t kMinEpochs = 10;
+
+// Sums of one angle over the epochs with a rate and a difference.
+struct AngleSums {
+  std::size_t n = 0;
+  double d_mean = 0.0, w_mean = 0.0;
+  double sxy = 0.0, sxx = 0.0, syy = 0.0;
+};
+
+AngleSums angle_sums(std::span<const Eigen::Vector3d> difference, std::span<const std::optional<Eigen::Vector3d>> rates,
+                     int a) {
+  AngleSums s;
+  for (std::size_t k = 0; k < difference.size(); ++k) {
+    if (!rates[k] || std::isnan(difference[k][a])) continue;
+    ++s.n;
+    s.d_mean += difference[k][a];
+    s.w_mean += (*rates[k])[a];
+  }
+  if (s.n == 0) return s;
+  s.d_mean /= static_cast<double>(s.n);
+  s.w_mean /= static_cast<double>(s.n);
+  for (std::size_t k = 0; k < difference.size(); ++k) {
+    if (!rates[k] || std::isnan(difference[k][a])) continue;
+    const double y = difference[k][a] - s.d_mean, x = (*rates[k])[a] - s.w_mean;
+    s.sxy += x * y;
+    s.sxx += x * x;
+    s.syy += y * y;
+  }
+  return s;
+}
+
+// Pooled pitch/roll correlation of sensor and GNSS at one alignment.
+double pooled_correlation(const GnssSeries& series, const AlignedSeries& aligned) {
+  double cov = 0.0, vs = 0.0, vg = 0.0;
+  std::size_t used = 0;
+  for (int a = 1; a <= 2; ++a) {
+    double ms = 0.0, mg = 0.0;
+    std::size_t n = 0;
+    auto sensor_angle = [&](std::size_t k) { return a == 1 ? aligned.sensor[k]->pitch_rad : aligned.sensor[k]->roll_rad; };
+    auto gnss_angle = [&](std::size_t k) { return a == 1 ? series.attitude[k].pitch_rad : series.attitude[k].roll_rad; };
+    for (std::size_t k = 0; k < series.size(); ++k) {
+      if (!aligned.sensor[k] || std::isnan(sensor_angle(k))) continue;
+      ms += sensor_angle(k);
+      mg += gnss_angle(k);
+      ++n;
+    }
+    if (n < 3) continue;
+    ms /= static_cast<double>(n);
+    mg /= static_cast<double>(n);
+    for (std::size_t k = 0; k < series.size(); ++k) {
+      if (!aligned.sensor[k] || std::isnan(sensor_angle(k))) continue;
+      const double x = sensor_angle(k) - ms, y = gnss_angle(k) - mg;
+      cov += x * y;
+      vs += x * x;
+      vg += y * y;
+    }
+    used += n;
+  }
+  if (used < 3 || !(vs > 0.0) || !(vg > 0.0)) return LatencyFit::kNaN;
+  return cov / std::sqrt(vs * vg);
+}
+
+}  // namespace
+
+LatencyFit fit_latency(const GnssSeries& series, std::span<const Eigen::Vector3d> difference,
+                       std::span<const std::optional<Eigen::Vector3d>> rates) {
+  LatencyFit fit;
+  const TimeGrid grid = time_grid(series.time);
+  AngleSums sums[3];
+  for (int a = 0; a < 3; ++a) sums[a] = angle_sums(difference, rates, a);
+
+  // Weights: first from each angle's spread about its mean, then from its residuals.
+  double weight[3];
+  for (int a = 0; a < 3; ++a) {
+    const double var = sums[a].n >= 3 ? sums[a].syy / static_cast<double>(sums[a].n) : 0.0;
+    weight[a] = var > 0.0 ? 1.0 / var : 0.0;
+  }
+  double tau = 0.0, d = 0.0;
+  for (int pass = 0; pass < 2; ++pass) {
+    double num = 0.0;
+    d = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      num += weight[a] * sums[a].sxy;
+      d += weight[a] * sums[a].sxx;
+    }
+    if (!(d > 0.0)) return fit;
+    tau = -num / d;
+    for (int a = 0; a < 3; ++a) {
+      // Residual sum of squares: syy + 2 tau sxy + tau^2 sxx (e = y + tau x).
+      const double rss = sums[a].syy + 2.0 * tau * sums[a].sxy + tau * tau * sums[a].sxx;
+      const double var = sums[a].n >= 3 ? rss / static_cast<double>(sums[a].n) : 0.0;
+      weight[a] = var > 0.0 ? 1.0 / var : 0.0;
+      fit.residual_sd_rad[a] = sums[a].n >= 3 ? std::sqrt(std::max(var, 0.0)) : LatencyFit::kNaN;
+    }
+  }
+  d = 0.0;
+  for (int a = 0; a < 3; ++a) d += weight[a] * sums[a].sxx;
+  if (!(d > 0.0)) return fit;
+  double num = 0.0;
+  for (int a = 0; a < 3; ++a) num += weight[a] * sums[a].sxy;
+  tau = -num / d;
+
+  // Influence of each epoch, on the grid.
+  std::vector<double> psi;
+  std::vector<std::int64_t> index;
+  for (std::size_t k = 0; k < difference.size(); ++k) {
+    if (!rates[k]) continue;
+    double p = 0.0;
+    bool any = false;
+    for (int a = 0; a < 3; ++a) {
+      if (std::isnan(difference[k][a]) || weight[a] == 0.0) continue;
+      const double x = (*rates[k])[a] - sums[a].w_mean;
+      const double e = (difference[k][a] - sums[a].d_mean) + tau * x;
+      p += -weight[a] * x * e / d;
+      any = true;
+    }
+    if (!any) continue;
+    psi.push_back(p);
+    index.push_back(grid.index[k]);
+  }
+  fit.epochs = psi.size();
+  if (fit.epochs < kMinEpochs) return fit;
+  fit.bandwidth = effective_sample_size(psi, index).truncation_lag;
+  fit.ok = true;
+  fit.tau_s = tau;
+  fit.sd_s = std::sqrt(hac_variance(psi, index, fit.bandwidth));
+  fit.sd_white_s = 1.0 / std::sqrt(d);
+  for (int a = 0; a < 3; ++a) {
+    fit.bias_rad[a] = sums[a].n > 0 ? sums[a].d_mean + tau * sums[a].w_mean : LatencyFit::kNaN;
+  }
+  return fit;
+}
+
+LatencyEstimate estimate_latency(const GnssSeries& series, std::span<const attitude::AttitudeSample> sensor,
+                                 const AlignOptions& configured, const LatencyOptions& options) {
+  std::string why;
+  if (!configured.is_valid(&why)) throw InputError("latency estimate: " + why);
+  if (options.max_iterations < 1 || !(options.tolerance_s > 0.0) || !(options.max_abs_s > 0.0) ||
+      !(options.curve_step_s > 0.0) || !(options.curve_half_width_s >= 0.0)) {
+    throw InputError("latency estimate: options out of range");
+  }
+  LatencyEstimate est;
+  const std::vector<std::optional<Eigen::Vector3d>> rates = attitude_rates(series);
+  AlignOptions at = configured;
+
+  double tau = 0.0;
+  LatencyFit fit;
+  for (int it = 0; it < options.max_iterations; ++it) {
+    at.latency_s = configured.latency_s + tau;
+    const AlignedSeries aligned = align_series(series, sensor, at);
+    fit = fit_latency(series, aligned.difference, rates);
+    est.iterations = it + 1;
+    if (!fit.ok) {
+      est.why = "too few compared epochs with a GNSS rate, or no motion";
+      break;
+    }
+    tau += fit.tau_s;
+    if (std::abs(tau) > options.max_abs_s) {
+      est.why = "estimate beyond the plausible range";
+      fit.ok = false;
+      break;
+    }
+    if (std::abs(fit.tau_s) < options.tolerance_s) break;
+  }
+  if (fit.ok) {
+    est.ok = true;
+    est.estimate_s = tau;
+    est.sd_s = fit.sd_s;
+    est.sd_white_s = fit.sd_white_s;
+    est.epochs = fit.epochs;
+    est.bandwidth = fit.bandwidth;
+    est.bias_rad = fit.bias_rad;
+  }
+
+  const auto half = static_cast<int>(std::llround(options.curve_half_width_s / options.curve_step_s));
+  for (int i = -half; i <= half; ++i) {
+    const double s = i * options.curve_step_s;
+    at.latency_s = configured.latency_s + s;
+    est.curve.push_back({s, pooled_correlation(series, align_series(series, sensor, at))});
+  }
+  std::size_t best = est.curve.size();
+  for (std::size_t i = 0; i < est.curve.size(); ++i) {
+    if (std::isnan(est.curve[i].correlation)) continue;
+    if (best == est.curve.size() || est.curve[i].correlation > est.curve[best].correlation) best = i;
+  }
+  if (best < est.curve.size()) {
+    est.curve_peak_s = est.curve[best].lag_s;
+    if (best > 0 && best + 1 < est.curve.size()) {
+      const double y0 = est.curve[best - 1].correlation, y1 = est.curve[best].correlation,
+                   y2 = est.curve[best + 1].correlation;
+      const double den = y0 - 2.0 * y1 + y2;
+      if (std::isfinite(den) && den < 0.0) est.curve_peak_s += 0.5 * options.curve_step_s * (y0 - y2) / den;
+    }
+  }
+  return est;
+}
+
+}  // namespace attcal::calibration

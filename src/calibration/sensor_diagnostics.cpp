@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/calibration/sensor_diagnostics.hpp"
+
+#include <cmath>
+
+#include "attcal/calibration/autocorrelation.hpp"
+
+namespace attcal::calibration {
+namespace {
+
+// Systematic standard deviation of angle a's mean difference: sigma |Jbar_a|, Jbar_a the mean of
+// the rows over the epochs where that difference is present; NaN where any is unknown.
+double systematic_sd(const SurveyPropagation& survey, const AlignedSeries& aligned, int a) {
+  Eigen::RowVectorXd sum;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < aligned.difference.size(); ++k) {
+    if (std::isnan(aligned.difference[k][a])) continue;
+    if (k >= survey.sensitivity.size() || survey.sensitivity[k].size() == 0) return AngleUncertainty::kNaN;
+    if (n == 0) sum = Eigen::RowVectorXd::Zero(survey.sensitivity[k].cols());
+    sum += survey.sensitivity[k].row(a);
+    ++n;
+  }
+  if (n == 0) return AngleUncertainty::kNaN;
+  return survey.sigma_m * (sum / static_cast<double>(n)).norm();
+}
+
+}  // namespace
+
+SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::span<const attitude::AttitudeSample> sensor,
+                                  const AlignOptions& configured, const SurveyPropagation* survey) {
+  SensorDiagnostics out;
+  const TimeGrid grid = time_grid(series.time);
+
+  out.latency = estimate_latency(series, sensor, configured);
+
+  AlignOptions corrected = configured;
+  if (out.latency.ok) corrected.latency_s += out.latency.estimate_s;
+  const AlignedSeries at_corrected = align_series(series, sensor, corrected);
+  out.misalignment = estimate_misalignment(series.attitude, at_corrected.sensor, grid.index);
+
+  const AlignedSeries at_configured = align_series(series, sensor, configured);
+  AngleUncertainty* rows[3] = {&out.uncertainty.heading, &out.uncertainty.pitch, &out.uncertainty.roll};
+  out.has_systematic = survey != nullptr;
+  for (int a = 0; a < 3; ++a) {
+    std::vector<double> d;
+    std::vector<std::int64_t> index;
+    for (std::size_t k = 0; k < series.size(); ++k) {
+      if (std::isnan(at_configured.difference[k][a])) continue;
+      d.push_back(at_configured.difference[k][a]);
+      index.push_back(grid.index[k]);
+    }
+    const double sys = survey ? systematic_sd(*survey, at_configured, a) : AngleUncertainty::kNaN;
+    if (survey && std::isnan(sys) && !d.empty()) out.has_systematic = false;
+    *rows[a] = correction_uncertainty(d, index, sys);
+  }
+  return out;
+}
+
+}  // namespace attcal::calibration

@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: MIT
+// Correction uncertainty: Student's t points against tables, the random part of correlated
+// differences against the scatter of many independent means, and the survey sensitivity
+// J = dx/db against re-solving the Gauss-Helmert adjustment with perturbed BF coordinates.
+
+#include "attcal/calibration/correction_uncertainty.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "attcal/attitude/gauss_helmert.hpp"
+#include "attcal/core/angle.hpp"
+
+namespace attcal::calibration {
+namespace {
+
+TEST(StudentT, MatchesTheTable) {
+  // Two-sided 95 % points (any statistics table).
+  EXPECT_NEAR(student_t_975(3.0), 3.182446, 2e-3 * 3.182446);
+  EXPECT_NEAR(student_t_975(10.0), 2.228139, 1e-4);
+  EXPECT_NEAR(student_t_975(30.0), 2.042272, 1e-5);
+  EXPECT_NEAR(student_t_975(1e9), 1.959964, 1e-6);
+  EXPECT_DOUBLE_EQ(student_t_975(std::numeric_limits<double>::infinity()), 1.959963984540054);
+}
+
+TEST(CorrectionUncertainty, RandomPartMatchesTheScatterOfMeansOfCorrelatedSeries) {
+  // AR(1) differences, phi = 0.9 (tau_int = 19 epochs), 2000 epochs: the reported random part
+  // must match the standard deviation of the mean over 400 independent series within the
+  // sampling error of that standard deviation (about 1 / sqrt(2 * 400) = 3.5 %) plus the
+  // estimator's own (its relative sd ~ sqrt(2 (2L+1) / n) / 2 ~ 6 %).
+  const std::size_t n = 2000, trials = 400;
+  const double phi = 0.9;
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<std::int64_t> index(n);
+  for (std::size_t k = 0; k < n; ++k) index[k] = static_cast<std::int64_t>(k);
+  double sum_sq_means = 0.0, sum_random = 0.0;
+  for (std::size_t t = 0; t < trials; ++t) {
+    std::vector<double> d(n);
+    double v = g(rng) / std::sqrt(1.0 - phi * phi);
+    for (double& x : d) {
+      v = phi * v + g(rng);
+      x = 3.0 + v;
+    }
+    const AngleUncertainty u = correction_uncertainty(d, index, 0.0);
+    sum_sq_means += (u.correction_rad + 3.0) * (u.correction_rad + 3.0);
+    sum_random += u.random_rad;
+  }
+  const double scatter = std::sqrt(sum_sq_means / trials);
+  const double reported = sum_random / trials;
+  EXPECT_NEAR(reported / scatter, 1.0, 0.12) << "reported " << reported << ", scatter " << scatter;
+  // Treating them as independent (std / sqrt(n)) would be low by sqrt(19) = 4.4.
+}
+
+TEST(CorrectionUncertainty, CombinesInQuadratureAndCentresTheInterval) {
+  const std::vector<double> d = {1.0, 3.0, 1.0, 3.0, 1.0, 3.0, 1.0, 3.0};
+  std::vector<std::int64_t> index(d.size());
+  for (std::size_t k = 0; k < d.size(); ++k) index[k] = static_cast<std::int64_t>(k);
+  const AngleUncertainty u = correction_uncertainty(d, index, 0.5);
+  EXPECT_DOUBLE_EQ(u.correction_rad, -2.0);
+  EXPECT_DOUBLE_EQ(u.combined_rad, std::hypot(u.random_rad, 0.5));
+  EXPECT_NEAR(0.5 * (u.ci95_low_rad + u.ci95_high_rad), -2.0, 1e-15);
+  EXPECT_NEAR(u.ci95_high_rad - u.ci95_low_rad, 2.0 * u.coverage_factor * u.combined_rad, 1e-14);
+  EXPECT_GE(u.coverage_factor, 1.959);
+}
+
+TEST(SurveySensitivity, IsTheDerivativeOfTheAdjustedAttitudeByTheBfCoordinates) {
+  // Paper geometry, an attitude away from level, anisotropic correlated GNSS covariance.
+  const attitude::PaperAngles truth{deg_to_rad(-30.0), deg_to_rad(3.0), deg_to_rad(-5.0)};
+  const Eigen::Matrix3d r = attitude::rotation_ll_to_bf(truth);
+  attitude::EpochObservations obs;
+  obs.bf_m.resize(3, 3);
+  obs.bf_m << 0.1993, 15.0519, 14.8971, 14.3875, 0.1483, 14.2538, -0.0024, -0.1075, 0.8699;
+  obs.ll_m = r.transpose() * obs.bf_m;
+  Eigen::MatrixXd c1 = Eigen::MatrixXd::Zero(3, 3);
+  c1.diagonal() << 4e-6, 4e-6, 16e-6;
+  obs.cov_ll_m2 = Eigen::MatrixXd::Zero(9, 9);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) obs.cov_ll_m2.block(3 * i, 3 * j, 3, 3) = c1;
+    obs.cov_ll_m2.block(3 * i, 3 * i, 3, 3) += c1 * (1.0 + i);
+  }
+  obs.cov_bf_m2 = Eigen::MatrixXd::Identity(9, 9) * 25e-6;
+  const attitude::GaussHelmertSolution base = attitude::solve_gauss_helmert(obs);
+  ASSERT_TRUE(base.ok());
+  const Eigen::MatrixXd j = survey_sensitivity(obs, base.angles);
+  const double step = 1e-5;  // m
+  for (int c = 0; c < 9; ++c) {
+    attitude::EpochObservations plus = obs, minus = obs;
+    plus.bf_m(c % 3, c / 3) += step;
+    minus.bf_m(c % 3, c / 3) -= step;
+    const Eigen::Vector3d xp = attitude::solve_gauss_helmert(plus).angles.vector();
+    const Eigen::Vector3d xm = attitude::solve_gauss_helmert(minus).angles.vector();
+    Eigen::Vector3d numeric = (xp - xm) / (2.0 * step);
+    numeric[0] *= -1.0;  // marine heading
+    // Central difference of a smooth function: error O(step^2), far below 1e-4 rad/m (~ 0.2"/cm).
+    EXPECT_LT((j.col(c) - numeric).norm(), 1e-4) << "column " << c << ": " << j.col(c).transpose() << " against "
+                                                  << numeric.transpose();
+  }
+}
+
+}  // namespace
+}  // namespace attcal::calibration

@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: MIT
+// Latency: central-difference rates, one least-squares fit, and the iterated estimate on a
+// synthetic motion whose latency, biases and noise are known exactly.
+
+#include "attcal/calibration/latency.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "synthetic_motion.hpp"
+
+namespace attcal::calibration {
+namespace {
+
+using testing::SensorErrors;
+
+TEST(AttitudeRates, CentralDifferencesUnwrapHeadingAndSkipGaps) {
+  GnssSeries s;
+  const Time t0 = testing::start();
+  // Heading across north at 2 deg/s, pitch at 1 deg/s; epoch 3 missing (t = 0.6 s).
+  for (const double t : {0.0, 0.2, 0.4, 0.8, 1.0, 1.2}) {
+    s.time.push_back(t0.plus_seconds(t));
+    s.attitude.push_back({wrap_two_pi(deg_to_rad(359.5 + 2.0 * t)), deg_to_rad(1.0 * t), 0.0});
+  }
+  const auto rates = attitude_rates(s);
+  ASSERT_EQ(rates.size(), 6U);
+  EXPECT_FALSE(rates[0]);
+  ASSERT_TRUE(rates[1]);
+  EXPECT_NEAR((*rates[1])[0], deg_to_rad(2.0), 1e-12);  // 359.5 -> 0.3 deg across north
+  EXPECT_NEAR((*rates[1])[1], deg_to_rad(1.0), 1e-12);
+  EXPECT_FALSE(rates[2]);  // next neighbour across the gap
+  EXPECT_FALSE(rates[3]);  // previous neighbour across the gap
+  EXPECT_TRUE(rates[4]);
+  EXPECT_FALSE(rates[5]);
+}
+
+TEST(Latency, RecoversTauAndBiasesOnSyntheticMotion) {
+  for (const double tau : {-0.2, 0.0, 0.05, 0.2}) {
+    SCOPED_TRACE(tau);
+    const GnssSeries gnss = testing::gnss_series(300.0, 0.2, arcsec_to_rad(20.0), 1);
+    SensorErrors e;
+    e.tau_s = tau;
+    e.bias_rad = {arcsec_to_rad(600.0), arcsec_to_rad(-120.0), arcsec_to_rad(45.0)};
+    e.noise_rad = {arcsec_to_rad(180.0), arcsec_to_rad(36.0), arcsec_to_rad(36.0)};
+    const auto sensor = testing::sensor_log(300.0, 0.03, e, 2);
+    AlignOptions configured;
+    const LatencyEstimate est = estimate_latency(gnss, sensor, configured);
+    ASSERT_TRUE(est.ok) << est.why;
+    // Per epoch, tau is measured to about sigma / rms rate ~ 45" / 5000"/s ~ 10 ms; over 1500
+    // epochs and two moving angles the sd is a few tenths of a ms: 1 ms is over 3 sd.
+    EXPECT_NEAR(est.estimate_s, tau, 1e-3) << "sd " << est.sd_s;
+    EXPECT_LT(est.sd_s, 0.5e-3);
+    EXPECT_LT(std::abs(est.estimate_s - tau), 4.0 * est.sd_s + 1e-4);
+    // Biases at the estimated latency: within a few standard errors (noise / sqrt(n)).
+    EXPECT_NEAR(est.bias_rad[0], e.bias_rad[0], arcsec_to_rad(5.0 * 185.0 / std::sqrt(1500.0)));
+    EXPECT_NEAR(est.bias_rad[1], e.bias_rad[1], arcsec_to_rad(5.0 * 45.0 / std::sqrt(1500.0)));
+    EXPECT_NEAR(est.bias_rad[2], e.bias_rad[2], arcsec_to_rad(5.0 * 45.0 / std::sqrt(1500.0)));
+    // The cross-correlation curve peaks at the same lag, to within its grid's refinement.
+    EXPECT_NEAR(est.curve_peak_s, tau, 0.02);
+  }
+}
+
+TEST(Latency, TheConfiguredLatencyIsTheKnownPart) {
+  const GnssSeries gnss = testing::gnss_series(200.0, 0.2, arcsec_to_rad(20.0), 3);
+  SensorErrors e;
+  e.tau_s = 0.15;
+  e.noise_rad = {arcsec_to_rad(60.0), arcsec_to_rad(30.0), arcsec_to_rad(30.0)};
+  const auto sensor = testing::sensor_log(200.0, 0.03, e, 4);
+  AlignOptions configured;
+  configured.latency_s = 0.1;
+  const LatencyEstimate est = estimate_latency(gnss, sensor, configured);
+  ASSERT_TRUE(est.ok) << est.why;
+  EXPECT_NEAR(est.estimate_s, 0.05, 1e-3);
+}
+
+TEST(Latency, OneFitIsBiasedByTheRatesButTheIterationIsNot) {
+  // At 1 Hz the central difference of the 7.5 s roll is 12 % low; one fit overstates tau by about
+  // that much, the iterated estimate does not.
+  const GnssSeries gnss = testing::gnss_series(600.0, 1.0, arcsec_to_rad(10.0), 5);
+  SensorErrors e;
+  e.tau_s = 0.2;
+  e.noise_rad = {arcsec_to_rad(30.0), arcsec_to_rad(20.0), arcsec_to_rad(20.0)};
+  const auto sensor = testing::sensor_log(600.0, 0.03, e, 6);
+  const AlignedSeries aligned = align_series(gnss, sensor, AlignOptions{});
+  const LatencyFit one = fit_latency(gnss, aligned.difference, attitude_rates(gnss));
+  ASSERT_TRUE(one.ok);
+  EXPECT_GT(one.tau_s, 0.21);
+  const LatencyEstimate est = estimate_latency(gnss, sensor, AlignOptions{});
+  ASSERT_TRUE(est.ok) << est.why;
+  EXPECT_NEAR(est.estimate_s, 0.2, 2e-3) << "sd " << est.sd_s;
+  EXPECT_GT(est.iterations, 2);
+}
+
+TEST(Latency, NoMotionIsNotAnEstimate) {
+  GnssSeries gnss;
+  std::vector<attitude::AttitudeSample> sensor;
+  for (int k = 0; k < 100; ++k) {
+    gnss.time.push_back(testing::start().plus_seconds(k * 0.2));
+    gnss.attitude.push_back({1.0, 0.01, 0.02});
+  }
+  for (int k = 0; k < 700; ++k) {
+    attitude::AttitudeSample s;
+    s.time = testing::start().plus_seconds(-0.5 + k * 0.03);
+    s.heading_rad = 1.0;
+    s.pitch_rad = 0.01;
+    s.roll_rad = 0.02;
+    sensor.push_back(s);
+  }
+  const LatencyEstimate est = estimate_latency(gnss, sensor, AlignOptions{});
+  EXPECT_FALSE(est.ok);
+  EXPECT_FALSE(est.why.empty());
+}
+
+}  // namespace
+}  // namespace attcal::calibration

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+// Mounting misalignment on SO(3): recovered from synthetic motion for a rotation about each axis
+// and a combined one, with a covariance that matches the scatter; the coupling that per-angle
+// means miss is explained.
+
+#include "attcal/calibration/misalignment.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "attcal/calibration/autocorrelation.hpp"
+#include "synthetic_motion.hpp"
+
+namespace attcal::calibration {
+namespace {
+
+using testing::SensorErrors;
+
+MisalignmentEstimate run(const attitude::MarineAttitude& mounting, unsigned seed, double duration_s = 300.0) {
+  const GnssSeries gnss = testing::gnss_series(duration_s, 0.2, arcsec_to_rad(20.0), seed);
+  SensorErrors e;
+  e.mounting = attitude::rotation_ll_to_bf(attitude::to_paper(mounting));
+  e.noise_rad = {arcsec_to_rad(36.0), arcsec_to_rad(36.0), arcsec_to_rad(36.0)};
+  const auto sensor = testing::sensor_log(duration_s, 0.03, e, seed + 100);
+  const AlignedSeries aligned = align_series(gnss, sensor, AlignOptions{});
+  return estimate_misalignment(gnss.attitude, aligned.sensor, time_grid(gnss.time).index);
+}
+
+TEST(Misalignment, RecoversARotationAboutEachAxisAndACombinedOne) {
+  const double m = deg_to_rad(0.2);
+  const attitude::MarineAttitude cases[] = {{m, 0.0, 0.0}, {0.0, m, 0.0}, {0.0, 0.0, m}, {-m, 0.5 * m, -1.5 * m}};
+  for (const attitude::MarineAttitude& mounting : cases) {
+    SCOPED_TRACE(rad_to_arcsec(mounting.heading_rad));
+    const MisalignmentEstimate est = run(mounting, 7);
+    ASSERT_TRUE(est.ok) << est.why;
+    // Each angle's error per epoch: sensor noise 36" and GNSS noise 20", white, over 1500 epochs
+    // (5 Hz, 300 s): sd ~ sqrt(36^2 + 20^2) / sqrt(1500) = 1.06". The estimate within 4 of those;
+    // the reported sd within 30 % of it (its own sampling error is a few per cent; the angles
+    // are not exactly independent of each other off level).
+    const double predicted = std::hypot(36.0, 20.0) / std::sqrt(1500.0);
+    EXPECT_NEAR(rad_to_arcsec(est.angles.heading_rad), rad_to_arcsec(mounting.heading_rad), 4.0 * predicted);
+    EXPECT_NEAR(rad_to_arcsec(est.angles.pitch_rad), rad_to_arcsec(mounting.pitch_rad), 4.0 * predicted);
+    EXPECT_NEAR(rad_to_arcsec(est.angles.roll_rad), rad_to_arcsec(mounting.roll_rad), 4.0 * predicted);
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(rad_to_arcsec(est.sd_rad[a]) / predicted, 1.0, 0.3) << a;
+  }
+}
+
+TEST(Misalignment, AHeadingMisalignmentMovesPitchAndRollWithTheMotionAndTheRotationExplainsIt) {
+  // 1 deg about the vertical: pitch picks up ~ -1 deg x roll (2.6 deg rms) ~ 160" rms, far above
+  // its 36" noise; the rotation takes it out, leaving the noise.
+  const MisalignmentEstimate est = run({deg_to_rad(1.0), 0.0, 0.0}, 9);
+  ASSERT_TRUE(est.ok) << est.why;
+  EXPECT_GT(rad_to_arcsec(est.std_before_rad[1]), 100.0);
+  EXPECT_LT(rad_to_arcsec(est.std_after_rad[1]), 50.0);
+  EXPECT_LT(rad_to_arcsec(est.std_after_rad[2]), 50.0);
+}
+
+TEST(Misalignment, CovarianceMatchesTheScatterOverSeeds) {
+  // Chi-square of the error against the reported covariance over 20 seeds: 60 degrees of
+  // freedom, 99 % band [37.5, 88.4].
+  const attitude::MarineAttitude mounting{deg_to_rad(0.1), deg_to_rad(-0.05), deg_to_rad(0.08)};
+  double chi2 = 0.0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const MisalignmentEstimate est = run(mounting, 1000 + seed, 120.0);
+    ASSERT_TRUE(est.ok) << est.why;
+    const Eigen::Vector3d err(est.angles.heading_rad - mounting.heading_rad, est.angles.pitch_rad - mounting.pitch_rad,
+                              est.angles.roll_rad - mounting.roll_rad);
+    chi2 += err.dot(est.covariance_rad2.ldlt().solve(err));
+  }
+  EXPECT_GT(chi2, 37.5);
+  EXPECT_LT(chi2, 88.4);
+}
+
+}  // namespace
+}  // namespace attcal::calibration
