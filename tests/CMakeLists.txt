@@ -47,6 +47,8 @@ attcal_test(sim_test SOURCES sim/scenario_test.cpp sim/determinism_test.cpp sim/
 attcal_test(e2e_test SOURCES e2e/simulated_trial_test.cpp e2e/field_check_test.cpp LIBS attcal::trial attcal::sim attcal::geodesy)
 attcal_test(diagnostics_test SOURCES diagnostics/latency_misalignment_test.cpp diagnostics/correction_coverage_test.cpp
             LIBS attcal::trial attcal::sim)
+attcal_test(plan_test SOURCES plan/predicted_precision_test.cpp plan/plan_monte_carlo_test.cpp plan/precision_table_test.cpp
+            plan/bias_resolution_test.cpp plan/plan_rendering_test.cpp LIBS attcal::plan fmt::fmt nlohmann_json::nlohmann_json)
 add_subdirectory(cli)
 
 # The installed tree: CMake package (shared and static), pkg-config, and the installed demo.

@@ -20,5 +20,6 @@ Runner add_run_command(CLI::App& app);
 Runner add_correct_command(CLI::App& app);
 Runner add_simulate_command(CLI::App& app);
 Runner add_demo_command(CLI::App& app);
+Runner add_plan_command(CLI::App& app);
 
 }  // namespace attcal::cli

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   add(&attcal::cli::add_correct_command);
   add(&attcal::cli::add_simulate_command);
   add(&attcal::cli::add_demo_command);
+  add(&attcal::cli::add_plan_command);
 
   try {
     app.parse(argc, argv);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "attcal/io/survey.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <initializer_list>
 #include <toml++/toml.h>
@@ -229,6 +230,52 @@ void read_sensor(const TableReader& t, Survey& s) {
   s.sensor = std::move(x);
 }
 
+void read_plan(const TableReader& t, Survey& s) {
+  t.allow({"gnss_sigma_enu_m", "heading_step_deg", "pitch_amplitude_deg", "roll_amplitude_deg", "duration_s",
+           "rate_hz", "correlation_time_s", "confidence", "sensor_noise_arcsec"});
+  PlanSection p;
+  p.line = t.line();
+  const toml::array* sigma = t.array("gnss_sigma_enu_m");
+  if (!sigma) throw InputError(s.path, t.line(), "[plan] needs gnss_sigma_enu_m = [e, n, u] (metres, 1 sigma per antenna)");
+  const std::size_t sigma_line = t.line_of("gnss_sigma_enu_m");
+  if (sigma->size() != 3) throw InputError(s.path, sigma_line, "[plan].gnss_sigma_enu_m must have three numbers [e, n, u]");
+  for (std::size_t i = 0; i < 3; ++i) {
+    const toml::node& n = (*sigma)[i];
+    double v = 0.0;
+    if (n.is_floating_point()) {
+      v = n.as_floating_point()->get();
+    } else if (n.is_integer()) {
+      v = static_cast<double>(n.as_integer()->get());
+    } else {
+      throw InputError(s.path, sigma_line, "[plan].gnss_sigma_enu_m must have three numbers [e, n, u]");
+    }
+    if (!(v > 0.0 && v <= 1.0)) {
+      throw InputError(s.path, sigma_line,
+                       "[plan].gnss_sigma_enu_m[" + std::to_string(i) + "] = " + std::to_string(v) + " is out of range (0, 1]");
+    }
+    p.gnss_sigma_enu_m[static_cast<Eigen::Index>(i)] = v;
+  }
+  p.heading_step_deg = t.checked("heading_step_deg", p.heading_step_deg, 0.0, 90.0, true);
+  p.pitch_amplitude_deg = t.checked("pitch_amplitude_deg", p.pitch_amplitude_deg, 0.0, 45.0);
+  p.roll_amplitude_deg = t.checked("roll_amplitude_deg", p.roll_amplitude_deg, 0.0, 45.0);
+  p.duration_s = t.checked("duration_s", p.duration_s, 0.0, 1e6, true);
+  p.rate_hz = t.checked("rate_hz", p.rate_hz, 0.0, 100.0, true);
+  p.correlation_time_s = t.checked("correlation_time_s", p.correlation_time_s, 0.0, 1e5);
+  p.confidence = t.checked("confidence", p.confidence, 0.0, 1.0 - 1e-9, true);
+  if (p.duration_s * p.rate_hz < 1.0) {
+    throw InputError(s.path, t.has("duration_s") ? t.line_of("duration_s") : t.line(),
+                     "[plan] duration_s * rate_hz = " + std::to_string(p.duration_s * p.rate_hz) +
+                         ": the trial has no epoch");
+  }
+  if (const auto noise = t.table("sensor_noise_arcsec")) {
+    noise->allow({"heading", "pitch", "roll"});
+    p.sensor_noise_heading_arcsec = noise->checked("heading", 0.0, 0.0, 1e6);
+    p.sensor_noise_pitch_arcsec = noise->checked("pitch", 0.0, 0.0, 1e6);
+    p.sensor_noise_roll_arcsec = noise->checked("roll", 0.0, 0.0, 1e6);
+  }
+  s.plan = p;
+}
+
 }  // namespace
 
 Survey parse_survey(std::string_view text, const std::string& path) {
@@ -242,7 +289,9 @@ Survey parse_survey(std::string_view text, const std::string& path) {
     throw InputError(path, e.source().begin.line, std::string(e.description()));
   }
   const TableReader top(root, "", path);
-  top.allow({"antennas", "gnss", "adjustment", "sensor", "output"});
+  top.allow({"antennas", "gnss", "adjustment", "sensor", "output", "plan"});
+  s.last_line = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) +
+                (text.empty() || text.back() == '\n' ? 0 : 1);
   const auto antennas = top.table("antennas");
   if (!antennas) throw InputError(path, 0, "no [antennas] section");
   read_antennas(*antennas, s);
@@ -253,6 +302,7 @@ Survey parse_survey(std::string_view text, const std::string& path) {
     output->allow({"dir"});
     if (const auto d = output->string("dir")) s.output_dir = resolve(s.dir, *d);
   }
+  if (const auto plan = top.table("plan")) read_plan(*plan, s);
   return s;
 }
 

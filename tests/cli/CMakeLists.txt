@@ -41,6 +41,17 @@ set(demo ${PROJECT_SOURCE_DIR}/data/demo)
 attcal_cli_test(demo 0 "Table 2.*Table 3.*verdict.*FAIL.*GNSS epochs: 301.*9900 lines read" demo --out demo-out)
 attcal_cli_test(run_strict_fails 3 "" run ${demo}/survey.toml --out run-strict --strict --quiet)
 
+# plan: the paper's reproduction figure through the survey file (10.0", 16.7", 16.0"; method.md), --json parsed.
+set(plan_data ${PROJECT_SOURCE_DIR}/tests/plan/data)
+add_test(NAME cli.plan_json COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:attcal>;plan;${plan_data}/paper_plan.toml;--heading;30;--pitch;1;--roll;2;--json" "-DLOW=9.9;16.6;15.9" "-DHIGH=10.1;16.8;16.1" -P ${PROJECT_SOURCE_DIR}/tests/plan/check_plan_json.cmake)
+attcal_cli_test(plan_table 0 "heading.*level.*worst of pitch \\+-5, roll \\+-10 deg.*   345.0 .*max.*Smallest sensor bias resolvable at 95 %.*white errors assumed" plan ${plan_data}/paper_plan.toml)
+attcal_cli_test(plan_text_attitude 0 "At heading 30, pitch 1, roll 2 deg.*heading (9\\.9|10\\.0)[0-9]\"   pitch 16\\.[67][0-9]\"   roll (15\\.9|16\\.0)[0-9]\"" plan ${plan_data}/paper_plan.toml --heading 30 --pitch 1 --roll 2)
+attcal_cli_test(plan_without_plan 2 "no_plan.toml:26: no \\[plan\\] section: attcal plan needs \\[plan\\] gnss_sigma_enu_m" plan ${plan_data}/no_plan.toml --json)
+attcal_cli_test(plan_bad_sigma 2 "bad_plan_sigma.toml:29: \\[plan\\].gnss_sigma_enu_m must have three numbers" plan ${plan_data}/bad_plan_sigma.toml)
+attcal_cli_test(plan_unknown_key 2 "bad_plan_key.toml:30: unknown key 'step_deg' in \\[plan\\]" plan ${plan_data}/bad_plan_key.toml)
+attcal_cli_test(plan_range 2 "bad_plan_range.toml:30: \\[plan\\].roll_amplitude_deg = 60.000000 is out of range" plan ${plan_data}/bad_plan_range.toml)
+attcal_cli_test(plan_bad_heading 2 "--heading" plan ${plan_data}/paper_plan.toml --heading 400)
+
 # Version from one place; manual pages from the same definitions as --help.
 attcal_cli_test(version 0 "^attcal [0-9]+\\.[0-9]+\\.[0-9]+" --version)
 add_test(NAME cli.man_pages

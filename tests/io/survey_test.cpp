@@ -146,5 +146,73 @@ positions = "a"
   expect_error(two, "s.toml:4: xyz_m must have three numbers");
 }
 
+// [plan] (docs/survey-file.md): the inputs of attcal plan.
+TEST(Survey, PlanSectionIsOptionalWithDocumentedDefaults) {
+  EXPECT_FALSE(parse_survey(kPaperSurvey, "s.toml").plan.has_value());
+  EXPECT_EQ(parse_survey(kPaperSurvey, "s.toml").last_line, 35u);
+  const Survey s = parse_survey(std::string(kPaperSurvey) + "[plan]\ngnss_sigma_enu_m = [0.004, 0.003, 0.008]\n", "s.toml");
+  ASSERT_TRUE(s.plan.has_value());
+  EXPECT_EQ(s.plan->line, 36u);
+  EXPECT_EQ(s.plan->gnss_sigma_enu_m, Eigen::Vector3d(0.004, 0.003, 0.008));
+  EXPECT_DOUBLE_EQ(s.plan->heading_step_deg, 15.0);
+  EXPECT_DOUBLE_EQ(s.plan->pitch_amplitude_deg, 5.0);
+  EXPECT_DOUBLE_EQ(s.plan->roll_amplitude_deg, 10.0);
+  EXPECT_DOUBLE_EQ(s.plan->duration_s, 3600.0);
+  EXPECT_DOUBLE_EQ(s.plan->rate_hz, 1.0);
+  EXPECT_DOUBLE_EQ(s.plan->correlation_time_s, 0.0);
+  EXPECT_DOUBLE_EQ(s.plan->confidence, 0.95);
+  EXPECT_DOUBLE_EQ(s.plan->sensor_noise_heading_arcsec, 0.0);
+}
+
+TEST(Survey, PlanSectionReadsEveryKey) {
+  const Survey s = parse_survey(std::string(kPaperSurvey) + R"([plan]
+gnss_sigma_enu_m = [0.004, 0.003, 1]
+heading_step_deg = 30
+pitch_amplitude_deg = 3
+roll_amplitude_deg = 0
+duration_s = 1200
+rate_hz = 5
+correlation_time_s = 20
+confidence = 0.99
+sensor_noise_arcsec = { heading = 60, pitch = 20, roll = 25 }
+)",
+                                "s.toml");
+  ASSERT_TRUE(s.plan.has_value());
+  EXPECT_EQ(s.plan->gnss_sigma_enu_m, Eigen::Vector3d(0.004, 0.003, 1.0));
+  EXPECT_DOUBLE_EQ(s.plan->heading_step_deg, 30.0);
+  EXPECT_DOUBLE_EQ(s.plan->pitch_amplitude_deg, 3.0);
+  EXPECT_DOUBLE_EQ(s.plan->roll_amplitude_deg, 0.0);
+  EXPECT_DOUBLE_EQ(s.plan->duration_s, 1200.0);
+  EXPECT_DOUBLE_EQ(s.plan->rate_hz, 5.0);
+  EXPECT_DOUBLE_EQ(s.plan->correlation_time_s, 20.0);
+  EXPECT_DOUBLE_EQ(s.plan->confidence, 0.99);
+  EXPECT_DOUBLE_EQ(s.plan->sensor_noise_heading_arcsec, 60.0);
+  EXPECT_DOUBLE_EQ(s.plan->sensor_noise_pitch_arcsec, 20.0);
+  EXPECT_DOUBLE_EQ(s.plan->sensor_noise_roll_arcsec, 25.0);
+}
+
+TEST(Survey, BadPlanValuesNameFileAndLine) {
+  const std::string base = std::string(kPaperSurvey) + "[plan]\n";  // [plan] on line 36
+  expect_error(base + "heading_step_deg = 10\n", "s.toml:36: [plan] needs gnss_sigma_enu_m = [e, n, u]");
+  const std::string sigma = "gnss_sigma_enu_m = [0.005, 0.005, 0.01]\n";  // line 37
+  expect_error(base + sigma + "colour = 1\n", "s.toml:38: unknown key 'colour' in [plan]");
+  expect_error(base + "gnss_sigma_enu_m = [0.005, 0.005]\n", "s.toml:37: [plan].gnss_sigma_enu_m must have three numbers");
+  expect_error(base + "gnss_sigma_enu_m = [0.005, \"a\", 0.01]\n", "s.toml:37: [plan].gnss_sigma_enu_m must have three");
+  expect_error(base + "gnss_sigma_enu_m = [0.005, 0.0, 0.01]\n", "s.toml:37: [plan].gnss_sigma_enu_m[1] = 0.000000 is out");
+  expect_error(base + "gnss_sigma_enu_m = 0.005\n", "s.toml:37: [plan].gnss_sigma_enu_m must be an array");
+  expect_error(base + sigma + "heading_step_deg = 0\n", "s.toml:38: [plan].heading_step_deg = 0.000000 is out of range");
+  expect_error(base + sigma + "heading_step_deg = 91\n", "s.toml:38: [plan].heading_step_deg");
+  expect_error(base + sigma + "pitch_amplitude_deg = -1\n", "s.toml:38: [plan].pitch_amplitude_deg");
+  expect_error(base + sigma + "roll_amplitude_deg = 46\n", "s.toml:38: [plan].roll_amplitude_deg");
+  expect_error(base + sigma + "duration_s = 0\n", "s.toml:38: [plan].duration_s");
+  expect_error(base + sigma + "rate_hz = -1\n", "s.toml:38: [plan].rate_hz");
+  expect_error(base + sigma + "duration_s = 0.5\n", "s.toml:38: [plan] duration_s * rate_hz = 0.5");
+  expect_error(base + sigma + "correlation_time_s = -2\n", "s.toml:38: [plan].correlation_time_s");
+  expect_error(base + sigma + "confidence = 1\n", "s.toml:38: [plan].confidence");
+  expect_error(base + sigma + "confidence = \"high\"\n", "s.toml:38: [plan].confidence must be a number");
+  expect_error(base + sigma + "sensor_noise_arcsec = { heading = -5 }\n", "s.toml:38: [plan.sensor_noise_arcsec].heading");
+  expect_error(base + sigma + "sensor_noise_arcsec = { yaw = 5 }\n", "s.toml:38: unknown key 'yaw' in [plan.sensor_noise_arcsec]");
+}
+
 }  // namespace
 }  // namespace attcal::io

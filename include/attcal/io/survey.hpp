@@ -74,6 +74,29 @@ struct SensorSection {
   std::optional<CalendarTime> date;  ///< UTC date for time-of-day sentences without a logger tag
 };
 
+/// [plan]: the inputs of `attcal plan` (covariance analysis of a trial before it is run). The
+/// defaults are documented in docs/survey-file.md.
+struct PlanSection {
+  /// Standard deviation of each antenna's GNSS position in east, north, up (metres, LL frame),
+  /// independent between antennas and between axes; the baselines then correlate through
+  /// antenna 1 (or not, with [gnss] covariance = "independent"). Required, each in (0, 1].
+  Eigen::Vector3d gnss_sigma_enu_m = Eigen::Vector3d::Zero();
+  double heading_step_deg = 15.0;     ///< step of the heading table, degrees, in (0, 90]
+  double pitch_amplitude_deg = 5.0;   ///< pitch amplitude of the sea, degrees, [0, 45]
+  double roll_amplitude_deg = 10.0;   ///< roll amplitude of the sea, degrees, [0, 45]
+  double duration_s = 3600.0;         ///< trial length compared with the sensor, seconds, (0, 1e6]
+  double rate_hz = 1.0;               ///< GNSS epoch rate (comparisons are made at GNSS epochs), Hz, (0, 100]
+  /// Correlation time of the sensor-minus-GNSS differences (first-order Gauss-Markov), seconds,
+  /// [0, 1e5]; 0: white errors.
+  double correlation_time_s = 0.0;
+  double confidence = 0.95;           ///< two-sided confidence of the resolvable bias, (0, 1)
+  /// White noise of the attitude sensor (1 sigma, arc seconds, >= 0); 0: only GNSS noise.
+  double sensor_noise_heading_arcsec = 0.0;
+  double sensor_noise_pitch_arcsec = 0.0;
+  double sensor_noise_roll_arcsec = 0.0;
+  std::size_t line = 0;  ///< line of the [plan] table in the survey file
+};
+
 struct Survey {
   std::string path;  ///< the survey file as given
   std::string dir;   ///< its folder, for relative paths
@@ -83,6 +106,8 @@ struct Survey {
   AdjustmentSection adjustment;
   std::optional<SensorSection> sensor;
   std::string output_dir;  ///< resolved; empty when the file has none
+  std::optional<PlanSection> plan;  ///< [plan], needed by attcal plan only
+  std::size_t last_line = 0;        ///< the file's last line (where a missing section would go)
 };
 
 /// Reads and validates a survey file. Throws InputError "file:line: what" on any problem.
