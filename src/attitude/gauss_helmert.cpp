@@ -121,7 +121,8 @@ GaussHelmertSolution adjust(const internal::FixedEpoch<K>& epoch, const GaussHel
   MatD m(rows, rows);                             // M, then L in its lower triangle
   Eigen::LLT<Eigen::Matrix3d> n_llt;
   Eigen::Vector3d dx = Eigen::Vector3d::Zero();
-  VecD white_misclosure(rows), correlates(rows), rt_k(rows), v_ll = VecD::Zero(rows), v_bf = VecD::Zero(rows);
+  VecD white_misclosure = VecD::Zero(rows), correlates = VecD::Zero(rows), rt_k = VecD::Zero(rows);
+  VecD v_ll = VecD::Zero(rows), v_bf = VecD::Zero(rows);
 
   s.termination = Termination::max_iterations;
   double previous_step = 0.0;

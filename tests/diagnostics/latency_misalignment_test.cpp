@@ -61,9 +61,9 @@ TEST_P(LatencyRecovery, InjectedLatencyIsRecoveredWithin2Ms) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Simulated, LatencyRecovery, ::testing::Values(-0.2, 0.0, 0.2),
-                         [](const ::testing::TestParamInfo<double>& info) {
-                           return info.param < 0.0 ? std::string("minus_200ms")
-                                  : info.param > 0.0 ? std::string("plus_200ms")
+                         [](const ::testing::TestParamInfo<double>& test) {
+                           return test.param < 0.0 ? std::string("minus_200ms")
+                                  : test.param > 0.0 ? std::string("plus_200ms")
                                                      : std::string("zero");
                          });
 
@@ -111,7 +111,7 @@ INSTANTIATE_TEST_SUITE_P(Simulated, MisalignmentRecovery,
                          ::testing::Values(MisalignmentCase{"heading", {0.2, 0.0, 0.0}},
                                            MisalignmentCase{"pitch", {0.0, 0.2, 0.0}},
                                            MisalignmentCase{"roll", {0.0, 0.0, 0.2}}),
-                         [](const ::testing::TestParamInfo<MisalignmentCase>& info) { return std::string(info.param.name); });
+                         [](const ::testing::TestParamInfo<MisalignmentCase>& test) { return std::string(test.param.name); });
 
 }  // namespace
 }  // namespace attcal

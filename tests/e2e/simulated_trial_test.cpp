@@ -252,9 +252,15 @@ int north_crossings(const std::map<std::int64_t, TruthRow>& truth) {
 }
 
 TEST_P(SimulatedTrial, TheScenarioIsWhatItsNameSays) {
-  if (GetParam().name == "long_track") EXPECT_GT(track_length_m(truth_), 10'000.0);
-  if (GetParam().name == "heading_across_north") EXPECT_GE(north_crossings(truth_), 10);
-  if (GetParam().name == "three_antennas") EXPECT_EQ(survey_.antennas.size(), 3U);
+  if (GetParam().name == "long_track") {
+    EXPECT_GT(track_length_m(truth_), 10'000.0);
+  }
+  if (GetParam().name == "heading_across_north") {
+    EXPECT_GE(north_crossings(truth_), 10);
+  }
+  if (GetParam().name == "three_antennas") {
+    EXPECT_EQ(survey_.antennas.size(), 3U);
+  }
   if (GetParam().name.starts_with("float")) {
     std::size_t one_float = 0;
     for (const auto& [key, r] : truth_) one_float += std::count(r.q.begin(), r.q.end(), 2) == 1 ? 1 : 0;
@@ -298,7 +304,7 @@ const Case kCases[] = {
 };
 
 INSTANTIATE_TEST_SUITE_P(EndToEnd, SimulatedTrial, ::testing::ValuesIn(kCases),
-                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<Case>& test) { return test.param.name; });
 
 }  // namespace
 }  // namespace attcal

@@ -11,6 +11,8 @@ io::PositionLog log_at(std::initializer_list<double> seconds) {
   std::size_t line = 1;
   for (double s : seconds) {
     io::PositionRecord r;
+    r.ecef_m.setZero();
+    r.cov_ecef_m2.setIdentity();
     r.time = Time(0, TimeScale::gpst).plus_seconds(s);
     r.line = line++;
     log.records.push_back(r);
