@@ -20,7 +20,8 @@ Eigen::Matrix3d wahba_rotation(const FixedEpoch<K>& epoch) {
                                 epoch.cov_bf_m2.template block<3, 3>(3 * k, 3 * k).trace();
     profile.noalias() += (3.0 / variance_sum) * epoch.bf_m.col(k) * epoch.ll_m.col(k).transpose();
   }
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(profile, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  // A square matrix needs no QR preconditioning before the Jacobi sweeps.
+  const Eigen::JacobiSVD<Eigen::Matrix3d, Eigen::NoQRPreconditioner> svd(profile, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d u = svd.matrixU();
   const Eigen::Matrix3d& v = svd.matrixV();
   if (u.determinant() * v.determinant() < 0.0) u.col(2) = -u.col(2);
