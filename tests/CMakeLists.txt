@@ -26,11 +26,13 @@ attcal_test(geodesy_test SOURCES geodesy/geodetic_test.cpp geodesy/local_level_t
             LIBS attcal::geodesy GeographicLib::GeographicLib)
 attcal_test(attitude_test SOURCES attitude/conventions_test.cpp attitude/direct_closed_form_test.cpp
             attitude/gauss_helmert_test.cpp attitude/gauss_helmert_statistics_test.cpp attitude/rejection_test.cpp
+            attitude/weak_geometry_test.cpp
             LIBS attcal::attitude)
 attcal_test(calibration_test SOURCES calibration/alignment_test.cpp calibration/comparison_test.cpp
             calibration/dms_test.cpp calibration/statistics_test.cpp LIBS attcal::calibration)
 attcal_test(calibration_diagnostics_test SOURCES calibration/autocorrelation_test.cpp
             calibration/correction_uncertainty_test.cpp calibration/latency_test.cpp calibration/misalignment_test.cpp
+            calibration/error_bins_test.cpp calibration/sounding_uncertainty_test.cpp
             LIBS attcal::calibration)
 attcal_test(io_test SOURCES io/nmea_sentence_test.cpp io/text_file_test.cpp io/survey_test.cpp LIBS attcal::io)
 attcal_test(io_positions_test SOURCES io/rtklib_pos_test.cpp io/nmea_positions_test.cpp io/position_csv_test.cpp
@@ -46,10 +48,12 @@ attcal_test(sim_test SOURCES sim/scenario_test.cpp sim/determinism_test.cpp sim/
             LIBS attcal::sim tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 attcal_test(e2e_test SOURCES e2e/simulated_trial_test.cpp e2e/field_check_test.cpp LIBS attcal::trial attcal::sim attcal::geodesy)
 attcal_test(diagnostics_test SOURCES diagnostics/latency_misalignment_test.cpp diagnostics/correction_coverage_test.cpp
+            diagnostics/error_bins_soundings_test.cpp
             LIBS attcal::trial attcal::sim)
 attcal_test(plan_test SOURCES plan/predicted_precision_test.cpp plan/plan_monte_carlo_test.cpp plan/precision_table_test.cpp
             plan/bias_resolution_test.cpp plan/plan_rendering_test.cpp LIBS attcal::plan fmt::fmt nlohmann_json::nlohmann_json)
 add_subdirectory(cli)
+add_subdirectory(bad_input)
 
 # The installed tree: CMake package (shared and static), pkg-config, and the installed demo.
 add_test(NAME package.install_and_consume

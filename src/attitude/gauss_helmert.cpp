@@ -120,6 +120,7 @@ GaussHelmertSolution adjust(const internal::FixedEpoch<K>& epoch, const GaussHel
   Eigen::Matrix<double, D, 4> white_aw(rows, 4);  // L^-1 [A | w]
   MatD m(rows, rows);                             // M, then L in its lower triangle
   Eigen::LLT<Eigen::Matrix3d> n_llt;
+  Eigen::Matrix3d n_inverse = Eigen::Matrix3d::Zero();
   Eigen::Vector3d dx = Eigen::Vector3d::Zero();
   VecD white_misclosure = VecD::Zero(rows), correlates = VecD::Zero(rows), rt_k = VecD::Zero(rows);
   VecD v_ll = VecD::Zero(rows), v_bf = VecD::Zero(rows);
@@ -140,6 +141,12 @@ GaussHelmertSolution adjust(const internal::FixedEpoch<K>& epoch, const GaussHel
     n_llt.compute(normal.template leftCols<3>());
     if (n_llt.info() != Eigen::Success) {
       s.rejection = Rejection::degenerate_geometry;
+      return s;
+    }
+    // The predicted precision (GaussHelmertOptions::max_angle_sd_rad): NaN fails too.
+    n_inverse = n_llt.solve(Eigen::Matrix3d::Identity());
+    if (!(n_inverse.diagonal().maxCoeff() <= options.max_angle_sd_rad * options.max_angle_sd_rad)) {
+      s.rejection = Rejection::weak_geometry;
       return s;
     }
     dx.noalias() = -n_llt.solve(normal.col(3));
@@ -172,7 +179,7 @@ GaussHelmertSolution adjust(const internal::FixedEpoch<K>& epoch, const GaussHel
 
   if (s.iterations == 0) return s;  // max_iterations < 1, a broken precondition
   s.angles = {wrap_pi(x[0]), x[1], wrap_pi(x[2])};
-  s.covariance_rad2 = n_llt.solve(Eigen::Matrix3d::Identity());
+  s.covariance_rad2 = n_inverse;
   s.residuals_m.resize(2 * rows);
   s.residuals_m << v_ll, v_bf;
   s.redundancy = static_cast<int>(rows) - 3;
@@ -205,6 +212,7 @@ bool GaussHelmertOptions::IsValid(std::string* why) const {
   if (!(outlier_significance > 0.0 && outlier_significance < 1.0)) {
     return fail("outlier_significance must be in (0, 1)");
   }
+  if (!(max_angle_sd_rad > 0.0)) return fail("max_angle_sd_rad must be positive");
   return true;
 }
 

@@ -17,6 +17,8 @@ std::string_view to_string(Rejection rejection) {
       return "covariance not symmetric positive definite";
     case Rejection::inconsistent_sizes:
       return "observation and covariance sizes disagree";
+    case Rejection::weak_geometry:
+      return "weak antenna geometry (predicted angle sd above the bound)";
   }
   return "unknown rejection";
 }

@@ -44,6 +44,26 @@ std::size_t group_count(const CsvLayout& l, Column first) {
   return static_cast<std::size_t>(l.has(first)) + l.has(static_cast<Column>(first + 1)) + l.has(static_cast<Column>(first + 2));
 }
 
+// A header cell for a message: bytes outside printable ASCII as \xNN, at most 32 of the cell's
+// bytes (a binary file's first line must not fill the terminal with junk).
+std::string printable(std::string_view cell) {
+  constexpr std::size_t kMaxShown = 32;
+  constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  for (std::size_t i = 0; i < cell.size() && i < kMaxShown; ++i) {
+    const auto c = static_cast<unsigned char>(cell[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 0xf];
+    }
+  }
+  if (cell.size() > kMaxShown) out += "...";
+  return out;
+}
+
 CsvLayout parse_header(const detail::LineFields& names, const std::string& source, std::size_t line,
                        const PositionReadOptions& options) {
   CsvLayout l;
@@ -53,8 +73,8 @@ CsvLayout parse_header(const detail::LineFields& names, const std::string& sourc
   for (std::size_t i = 0; i < names.size(); ++i) {
     std::size_t c = 0;
     while (c < kColumnCount && kNames[c] != names[i]) ++c;
-    if (c == kColumnCount) throw InputError(source, line, "unknown column '" + std::string(names[i]) + "'");
-    if (l.field[c] != kAbsent) throw InputError(source, line, "column '" + std::string(names[i]) + "' appears twice");
+    if (c == kColumnCount) throw InputError(source, line, "unknown column '" + printable(names[i]) + "'");
+    if (l.field[c] != kAbsent) throw InputError(source, line, "column '" + printable(names[i]) + "' appears twice");
     l.field[c] = i;
   }
   if (l.has(time_gpst) == l.has(time_utc)) throw InputError(source, line, "expected one time column: time_gpst or time_utc");

@@ -122,15 +122,20 @@ class RtklibPosReader {
       if (line[first] == '%') {
         header_line(line.substr(first + 1), lines.number());
       } else if (!layout_) {
+        if (first_unlabelled_ == 0) first_unlabelled_ = lines.number();
         out_.reject("data before the column-label line", lines.number());
       } else {
         data_line(line, lines.number());
       }
     }
     if (!layout_) {
-      throw InputError(out_.source(), 0,
-                       "no column-label header line ('%  GPST ...', '%  UTC ...' or '%  JST ...'): the layout and "
-                       "time system of the data cannot be told");
+      // Named at the first line that needed the labels; a file of blank lines has none.
+      if (first_unlabelled_ == 0 && text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
+        throw InputError(out_.source(), 0, "empty file: no header and no positions");
+      }
+      throw InputError(out_.source(), first_unlabelled_,
+                       "no column-label header line ('%  GPST ...', '%  UTC ...' or '%  JST ...') before the data: "
+                       "the layout and time system of the data cannot be told");
     }
     return out_.finish();
   }
@@ -226,6 +231,7 @@ class RtklibPosReader {
   detail::PositionLogBuilder out_;
   std::optional<RtklibLayout> layout_;
   std::size_t layout_line_ = 0;
+  std::size_t first_unlabelled_ = 0;  // first data line before any column labels; 0: none
   std::optional<EnuOrigin> given_origin_;
   std::optional<EnuOrigin> file_origin_;
   bool geodetic_heights_ = false;

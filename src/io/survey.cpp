@@ -166,6 +166,14 @@ void read_antennas(const TableReader& t, Survey& s) {
     const Eigen::Vector3d xyz = read_xyz(a);
     // x forward, y starboard, z down -> x starboard, y forward, z up.
     antenna.xyz_m = frame == Frame::xstbd_yfwd_zup ? xyz : Eigen::Vector3d(xyz.y(), xyz.x(), -xyz.z());
+    // Two antennas cannot share a place: a copied line or a mistyped coordinate (1 mm apart or
+    // less; real antennas are decimetres apart at the least).
+    for (const SurveyAntenna& other : s.antennas) {
+      if ((other.xyz_m - antenna.xyz_m).norm() <= 1e-3) {
+        throw InputError(s.path, a.line_of("xyz_m"), "antenna '" + antenna.name + "' has the coordinates of antenna '" +
+                                                         other.name + "' (1 mm apart or less)");
+      }
+    }
     const auto positions = a.string("positions");
     if (!positions) throw InputError(s.path, a.line(), "antenna '" + antenna.name + "' needs positions = \"file\"");
     antenna.positions = resolve(s.dir, *positions);

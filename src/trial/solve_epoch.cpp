@@ -43,7 +43,9 @@ attitude::EpochAttitude solve_epoch(const GnssEpoch& epoch, const AntennaGeometr
     }
     const attitude::GaussHelmertSolution s = attitude::solve_gauss_helmert(
         epoch_observations(records, bf, geometry.survey_sigma_m, options.covariance), options.adjustment);
-    if (!s.ok()) return rejected(epoch, attitude::to_string(s.rejection), n);
+    // A rejection names its reason; an adjustment that stopped without converging (maximum
+    // iterations, a non-finite iterate) has rejection none, so it must not take that text ("ok").
+    if (s.rejection != attitude::Rejection::none) return rejected(epoch, attitude::to_string(s.rejection), n);
     if (s.termination != attitude::Termination::converged) return rejected(epoch, kNotConverged, n);
     // Data snooping names antenna index k of `use` (0 = antenna 1, the origin): remove it and
     // adjust again, once. Antenna 1 cannot be removed: it defines the frame.

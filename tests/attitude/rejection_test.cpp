@@ -156,7 +156,8 @@ TEST(Rejection, EveryReasonHasItsOwnText) {
   EXPECT_EQ(to_string(Rejection::too_few_antennas), "fewer than 3 antennas");
   EXPECT_EQ(to_string(Rejection::degenerate_geometry), "collinear or degenerate antenna geometry");
   const Rejection all[] = {Rejection::none, Rejection::too_few_antennas, Rejection::degenerate_geometry,
-                           Rejection::non_finite_input, Rejection::bad_covariance, Rejection::inconsistent_sizes};
+                           Rejection::non_finite_input, Rejection::bad_covariance, Rejection::inconsistent_sizes,
+                           Rejection::weak_geometry};
   for (Rejection a : all) {
     for (Rejection b : all) {
       if (a != b) {

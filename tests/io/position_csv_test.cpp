@@ -93,6 +93,9 @@ TEST(PositionCsv, HeaderErrorsAreAtTheHeaderLine) {
   };
   for (const char* header : bad) EXPECT_EQ(csv_error(header).line(), 1u) << header;
   EXPECT_EQ(std::string(csv_error("time_gpst,foo\n").what()), "f.csv:1: unknown column 'foo'");
+  // Regression (tests/bad_input csv_binary): a binary first line is shown escaped and cut short.
+  EXPECT_EQ(std::string(csv_error("time_gpst,\x01\xff" + std::string(40, 'a') + "\n").what()),
+            "f.csv:1: unknown column '\\x01\\xff" + std::string(30, 'a') + "...'");
   EXPECT_THROW(parse_position_csv("# only a comment\n", "f.csv"), InputError);
 }
 

@@ -238,8 +238,18 @@ TEST(RtklibPos, UninterpretableFilesAreInputErrors) {
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(e.message().find("no column-label header line"), std::string::npos) << e.what();
+    EXPECT_EQ(e.line(), 2u) << e.what();  // the first data line that needed the labels
   }
-  EXPECT_THROW(parse_rtklib_pos("", "empty.pos"), InputError);
+  // An empty file (or one of blank lines) says so, about the file as a whole.
+  for (const char* empty : {"", "\n\r\n  \n"}) {
+    try {
+      parse_rtklib_pos(empty, "empty.pos");
+      FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), 0u);
+      EXPECT_NE(e.message().find("empty file"), std::string::npos) << e.what();
+    }
+  }
   // A comment that starts with a time-system name is not a label line.
   EXPECT_THROW(parse_rtklib_pos("% UTC was used for the base log\n" + data, "comment.pos"), InputError);
   EXPECT_EQ(parse_rtklib_pos("% UTC was used for the base log\n" + example_text("rtklib_pos_llh_gpst.txt"), "c.pos")

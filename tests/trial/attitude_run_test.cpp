@@ -149,6 +149,19 @@ TEST(AttitudeRun, EveryEpochIsSolvedOrCountedWithItsReason) {
   EXPECT_EQ(run.solved, 17u);
 }
 
+// Regression (tests/bad_input survey_identical_coordinates): an adjustment that stops at its
+// iteration limit has no rejection, and its epoch was reported unsolved with status "ok".
+TEST(AttitudeRun, UnconvergedEpochIsCountedAsNotConverged) {
+  Track t = make_track(100.0, 6, 0.003, 11);
+  SolveOptions options;
+  options.adjustment.max_iterations = 1;  // one step from the closed form cannot meet 1e-10 rad
+  const AttitudeRun run = solve_attitude(t.logs, table1_geometry(), options, 0.005);
+  EXPECT_EQ(run.solved, 0u);
+  EXPECT_EQ(run.rejected_epochs.count(kNotConverged), 6u);
+  EXPECT_EQ(run.rejected_epochs.count(kStatusOk), 0u);
+  for (const attitude::EpochAttitude& e : run.epochs) EXPECT_EQ(e.status, kNotConverged);
+}
+
 TEST(AttitudeRun, ThreeAntennasStillSolve) {
   Track t = make_track(100.0, 5, 0.0, 3);
   t.logs[3].records.clear();

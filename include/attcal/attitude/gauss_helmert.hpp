@@ -61,7 +61,9 @@
 /// non_finite_input, bad_covariance (C_l or C_b not symmetric positive definite; a survey
 /// treated as exact still needs a small covariance), degenerate_geometry (the baselines of
 /// either frame collinear: spread rho = sqrt(sum_{j<k} |g_j x g_k|^2) / sum_k |g_k|^2, about the
-/// array's width over its length, below 1e-3; or N not positive definite).
+/// array's width over its length, below 1e-3; or N not positive definite), weak_geometry (the
+/// a-priori standard deviation of an angle, sqrt of a diagonal element of N^-1 at any
+/// linearisation, above max_angle_sd_rad; see there).
 ///
 /// Cost. 3, 4 and 5 antennas run on matrices of compile-time size, with a Cholesky factorisation
 /// of M instead of inverses and M built block by block; about 1 to 3 microseconds per epoch.
@@ -93,6 +95,21 @@ struct GaussHelmertOptions {
   double significance = 0.05;
   /// Probability of flagging a correct antenna in each data-snooping test, in (0, 1).
   double outlier_significance = 0.001;
+  /// Largest a-priori standard deviation of h, p or r (radians, > 0; infinity turns the check
+  /// off) before the epoch is rejected as weak_geometry: sqrt(max diag N^-1), N = A^T M^-1 A, the
+  /// conditioning of the normal matrix in the unit of the result. It catches what the
+  /// scale-free geometry spread cannot: an array that is nearly collinear or short compared with
+  /// its noise. For a rotation about an axis u the precision is sd = sigma / sqrt(sum_k d_k^2),
+  /// d_k the distance of baseline k's end from u and sigma the standard deviation of one
+  /// coordinate of M (GNSS and survey together, ~sqrt(2 sigma_gnss^2 + sigma_bf^2)). A nearly
+  /// collinear array, one antenna at width w off the line of the others, has sd ~ sigma / w
+  /// about the line; the default of 1 degree (0.01745 rad, 3600") is reached at w = 57 sigma,
+  /// e.g. 0.3 m off the line for sigma = 5 mm, or a whole array of 0.4 m baselines (sd ~
+  /// sigma / (L / sqrt 2)). Healthy vessel arrays (baselines of metres, sigma of millimetres)
+  /// are at 10-1000", far below it; an angle known to a degree cannot check an attitude sensor
+  /// (nominal 0.02-0.2 deg), and at that size the adjustment's first-order covariance and tests
+  /// lose their meaning (second-order terms ~ sd^2 = 1e-4 rad reach the result itself).
+  double max_angle_sd_rad = 0.017453292519943295;
 
   /// True when every option is in range; otherwise false with the reason in *why (if not null).
   bool IsValid(std::string* why) const;

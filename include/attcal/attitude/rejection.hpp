@@ -17,6 +17,7 @@ enum class Rejection {
   non_finite_input,     ///< a coordinate or covariance element is NaN or infinite
   bad_covariance,       ///< a covariance is not symmetric positive definite
   inconsistent_sizes,   ///< ll_m, bf_m and the covariances disagree in size
+  weak_geometry,        ///< (Gauss-Helmert) an angle's predicted sd above max_angle_sd_rad: N ill conditioned
 };
 
 /// Short human text for reports and the `status` column: "ok", "fewer than 3 antennas",
