@@ -284,6 +284,12 @@ void read_plan(const TableReader& t, Survey& s) {
   s.plan = p;
 }
 
+void read_soundings(const TableReader& t, Survey& s) {
+  t.allow({"depth_m", "beam_angle_deg"});
+  s.soundings.depth_m = t.checked("depth_m", s.soundings.depth_m, 0.0, 12000.0, true);
+  s.soundings.beam_angle_deg = t.checked("beam_angle_deg", s.soundings.beam_angle_deg, 0.0, 85.0);
+}
+
 }  // namespace
 
 Survey parse_survey(std::string_view text, const std::string& path) {
@@ -297,7 +303,7 @@ Survey parse_survey(std::string_view text, const std::string& path) {
     throw InputError(path, e.source().begin.line, std::string(e.description()));
   }
   const TableReader top(root, "", path);
-  top.allow({"antennas", "gnss", "adjustment", "sensor", "output", "plan"});
+  top.allow({"antennas", "gnss", "adjustment", "sensor", "output", "plan", "soundings"});
   s.last_line = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) +
                 (text.empty() || text.back() == '\n' ? 0 : 1);
   const auto antennas = top.table("antennas");
@@ -311,6 +317,7 @@ Survey parse_survey(std::string_view text, const std::string& path) {
     if (const auto d = output->string("dir")) s.output_dir = resolve(s.dir, *d);
   }
   if (const auto plan = top.table("plan")) read_plan(*plan, s);
+  if (const auto soundings = top.table("soundings")) read_soundings(*soundings, s);
   return s;
 }
 

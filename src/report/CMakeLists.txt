@@ -4,5 +4,6 @@ attcal_module(report
     summary.cpp
     comparison_report.cpp
     diagnostics_report.cpp
+    motion_report.cpp
   DEPS attcal::calibration attcal::attitude attcal::time attcal::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)

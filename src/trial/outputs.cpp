@@ -9,6 +9,7 @@
 #include "attcal/report/attitude_csv.hpp"
 #include "attcal/report/comparison_report.hpp"
 #include "attcal/report/diagnostics_report.hpp"
+#include "attcal/report/motion_report.hpp"
 #include "attcal/trial/accounting.hpp"
 
 namespace attcal::trial {
@@ -51,6 +52,8 @@ nlohmann::json trial_summary(const TrialRun& run) {
                              {"unchecked", run.sensor_lines.unchecked}};
   report::add_comparison_json(run.comparison, summary);
   report::add_diagnostics_json(run.diagnostics, summary);
+  report::add_error_bins_json(run.bins, summary);
+  report::add_soundings_json(run.soundings, summary);
   summary["position_lines"] = position_lines_json(run.attitude);
   return summary;
 }
@@ -61,6 +64,8 @@ std::string trial_report_markdown(const TrialRun& run, const io::Survey& survey)
         run.sensor_lines.file + "`.\n\n";
   md += report::comparison_markdown(run.comparison);
   md += report::diagnostics_markdown(run.diagnostics);
+  md += report::error_bins_markdown(run.bins);
+  md += report::soundings_markdown(run.soundings);
   std::vector<report::InputAccount> inputs = position_accounts(run.attitude);
   inputs.push_back(run.sensor_lines);
   md += report::accounting_markdown(run.epochs, inputs);

@@ -3,10 +3,14 @@
 
 #include "attcal/core/angle.hpp"
 #include "attcal/core/error.hpp"
+#include "attcal/geodesy/geodetic.hpp"
 #include "attcal/time/leap_seconds.hpp"
 #include "attcal/trial/accounting.hpp"
 #include "attcal/trial/epoch_assembly.hpp"
 #include "attcal/trial/epoch_observations.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 namespace attcal::trial {
 
@@ -76,8 +80,45 @@ std::vector<Eigen::MatrixXd> survey_sensitivities(const AttitudeRun& run, const 
   return out;
 }
 
+std::vector<std::optional<double>> vessel_speed_mps(const io::PositionLog& antenna1, std::span<const Time> epochs,
+                                                    double max_time_offset_s, io::PositionQuality min_quality) {
+  std::vector<std::optional<double>> out(epochs.size());
+  // Antenna 1's usable records in time order.
+  std::vector<const io::PositionRecord*> r;
+  for (const io::PositionRecord& p : antenna1.records) {
+    if (static_cast<int>(p.quality) <= static_cast<int>(min_quality)) r.push_back(&p);
+  }
+  std::stable_sort(r.begin(), r.end(), [](const io::PositionRecord* a, const io::PositionRecord* b) {
+    return seconds_between(a->time, b->time) < 0.0;
+  });
+  if (r.size() < 3) return out;
+  std::vector<double> spacing;
+  for (std::size_t k = 1; k < r.size(); ++k) spacing.push_back(seconds_between(r[k]->time, r[k - 1]->time));
+  std::nth_element(spacing.begin(), spacing.begin() + static_cast<std::ptrdiff_t>(spacing.size() / 2), spacing.end());
+  const double max_step = 1.5 * spacing[spacing.size() / 2];
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < epochs.size(); ++i) {
+    while (k + 1 < r.size() && seconds_between(r[k + 1]->time, epochs[i]) <= 0.0) ++k;
+    // The nearer of r[k] (at or before the epoch) and r[k + 1].
+    std::size_t c = k;
+    if (k + 1 < r.size() && std::abs(seconds_between(r[k + 1]->time, epochs[i])) < std::abs(seconds_between(r[k]->time, epochs[i]))) {
+      c = k + 1;
+    }
+    if (std::abs(seconds_between(r[c]->time, epochs[i])) > max_time_offset_s || c == 0 || c + 1 >= r.size()) continue;
+    const double dt = seconds_between(r[c + 1]->time, r[c - 1]->time);
+    if (!(seconds_between(r[c]->time, r[c - 1]->time) > 0.0) || seconds_between(r[c]->time, r[c - 1]->time) > max_step ||
+        !(seconds_between(r[c + 1]->time, r[c]->time) > 0.0) || seconds_between(r[c + 1]->time, r[c]->time) > max_step) {
+      continue;
+    }
+    const geodesy::Geodetic g = geodesy::geodetic_from_ecef(r[c]->ecef_m);
+    const Eigen::Vector3d v_enu = geodesy::enu_from_ecef(g.lat_rad, g.lon_rad) * (r[c + 1]->ecef_m - r[c - 1]->ecef_m) / dt;
+    out[i] = v_enu.head<2>().norm();
+  }
+  return out;
+}
+
 TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::SensorSection& options,
-                        const std::optional<SurveyErrorModel>& survey_error) {
+                        const std::optional<SurveyErrorModel>& survey_error, const io::SoundingsSection& soundings) {
   TrialRun run;
   run.attitude = std::move(attitude);
   run.sensor = std::move(sensor);
@@ -128,6 +169,21 @@ TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::Se
                                                  run.attitude.geometry.survey_sigma_m};
   }
   run.diagnostics = calibration::diagnose_sensor(series, samples, align_options, propagation ? &*propagation : nullptr);
+
+  const io::PositionQuality speed_quality = survey_error ? survey_error->solve.min_quality : io::PositionQuality::floating;
+  const std::vector<std::optional<double>> speed =
+      run.attitude.positions.empty()
+          ? std::vector<std::optional<double>>()
+          : vessel_speed_mps(run.attitude.positions.front(), solved_times,
+                             survey_error ? survey_error->max_time_offset_s : 0.005, speed_quality);
+  run.bins = calibration::bin_errors(run.differences, series, speed, {},
+                                     speed.empty() ? std::string()
+                                                   : "antenna 1 positions (" + run.attitude.positions.front().source +
+                                                         "), central differences, horizontal in ENU");
+  calibration::SoundingGeometry geometry;
+  geometry.depth_m = soundings.depth_m;
+  geometry.beam_angle_rad = deg_to_rad(soundings.beam_angle_deg);
+  run.soundings = calibration::assess_soundings(geometry, run.comparison, run.diagnostics.uncertainty);
   return run;
 }
 
@@ -139,7 +195,7 @@ TrialRun run_trial(const io::Survey& survey) {
   if (!options.has_date && !attitude.epochs.empty()) options.date_reference = attitude.epochs.front().time;
   io::SensorLog sensor = io::read_sensor_log(survey.sensor->file, options);
   return compare_sensor(std::move(attitude), std::move(sensor), *survey.sensor,
-                        SurveyErrorModel{solve_options(survey), survey.gnss.max_time_offset_s});
+                        SurveyErrorModel{solve_options(survey), survey.gnss.max_time_offset_s}, survey.soundings);
 }
 
 }  // namespace attcal::trial

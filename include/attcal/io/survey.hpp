@@ -97,6 +97,13 @@ struct PlanSection {
   std::size_t line = 0;  ///< line of the [plan] table in the survey file
 };
 
+/// [soundings]: the sounding the sensor's errors are propagated to (calibration/
+/// sounding_uncertainty.hpp). Optional; the defaults apply without it.
+struct SoundingsSection {
+  double depth_m = 20.0;         ///< depth below the transducer, metres, (0, 12000]
+  double beam_angle_deg = 60.0;  ///< beam angle from the vertical, degrees, [0, 85]
+};
+
 struct Survey {
   std::string path;  ///< the survey file as given
   std::string dir;   ///< its folder, for relative paths
@@ -107,6 +114,7 @@ struct Survey {
   std::optional<SensorSection> sensor;
   std::string output_dir;  ///< resolved; empty when the file has none
   std::optional<PlanSection> plan;  ///< [plan], needed by attcal plan only
+  SoundingsSection soundings;       ///< [soundings], defaults when absent
   std::size_t last_line = 0;        ///< the file's last line (where a missing section would go)
 };
 

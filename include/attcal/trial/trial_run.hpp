@@ -6,12 +6,15 @@
 /// accounting of every epoch and line.
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "attcal/calibration/alignment.hpp"
 #include "attcal/calibration/comparison.hpp"
+#include "attcal/calibration/error_bins.hpp"
 #include "attcal/calibration/sensor_diagnostics.hpp"
+#include "attcal/calibration/sounding_uncertainty.hpp"
 #include "attcal/io/sensor_log.hpp"
 #include "attcal/io/survey.hpp"
 #include "attcal/report/summary.hpp"
@@ -33,6 +36,12 @@ struct TrialRun {
   /// Latency, mounting misalignment and correction uncertainty (calibration/sensor_diagnostics.hpp),
   /// over the solved epochs (GPST) and the sensor on GPST.
   calibration::SensorDiagnostics diagnostics;
+  /// The differences binned against heading, turn rate, speed over ground (vessel_speed_mps) and
+  /// |roll|, |pitch| (calibration/error_bins.hpp).
+  calibration::ErrorBins bins;
+  /// The sensor's errors propagated to a sounding against IHO S-44 (calibration/sounding_uncertainty.hpp),
+  /// at the survey's [soundings] depth and beam angle.
+  calibration::SoundingAssessment soundings;
 };
 
 /// What compare_sensor needs to propagate the BF survey error into the corrections (the
@@ -55,7 +64,20 @@ TrialRun run_trial(const io::Survey& survey);
 /// run_trial, also for logs that come from elsewhere). Without `survey_error` the systematic
 /// part of the correction uncertainty is unknown (NaN).
 TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::SensorSection& options,
-                        const std::optional<SurveyErrorModel>& survey_error = std::nullopt);
+                        const std::optional<SurveyErrorModel>& survey_error = std::nullopt,
+                        const io::SoundingsSection& soundings = {});
+
+/// Speed over ground of the vessel (antenna 1, m/s) at each of `epochs` (GPST, increasing), from
+/// antenna 1's positions: the record at the epoch (within max_time_offset_s) and its neighbours
+/// in the log, v = |horizontal part of (p_next - p_prev)| / (t_next - t_prev), the horizontal
+/// part in the ENU frame at the record's own position. The position files carry no velocity
+/// columns (RTKLIB .pos velocities are optional and not read), so the positions are
+/// differentiated. Position noise sigma (per horizontal axis, white) gives a speed noise of
+/// sigma sqrt(2) / (2 spacing) per axis: 7 mm/s (0.014 kn) for 1 cm at 1 Hz.
+/// nullopt where the record, or a neighbour within 1.5 median spacings, is missing or worse
+/// than `min_quality`.
+std::vector<std::optional<double>> vessel_speed_mps(const io::PositionLog& antenna1, std::span<const Time> epochs,
+                                                    double max_time_offset_s, io::PositionQuality min_quality);
 
 /// Per solved epoch of `run` (in order), J = d(marine attitude)/d(BF coordinates of antennas
 /// 2..n), rad/m (calibration::survey_sensitivity), mapped onto all antennas but the first; an

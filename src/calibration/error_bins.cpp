@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/calibration/error_bins.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "attcal/calibration/autocorrelation.hpp"
+#include "attcal/core/angle.hpp"
+
+namespace attcal::calibration {
+namespace {
+
+constexpr double kKnotMps = 1852.0 / 3600.0;  // metres per second in one knot (exact)
+
+/// Bins one variable: value[i] for difference i (nullopt where unknown).
+BinnedVariable bin_variable(std::string name, std::string unit, double width, bool circular,
+                            std::span<const std::optional<double>> value, std::span<const EpochDifference> d,
+                            std::span<const std::int64_t> grid) {
+  BinnedVariable out;
+  out.name = std::move(name);
+  out.unit = std::move(unit);
+  out.width = width;
+  const auto bins_per_turn = circular ? static_cast<long long>(std::llround(360.0 / width)) : 0LL;
+  std::map<long long, std::vector<std::size_t>> members;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    if (!value[i] || !std::isfinite(*value[i])) {
+      ++out.epochs_without_value;
+      continue;
+    }
+    long long k = std::llround(*value[i] / width);
+    if (circular) k = ((k % bins_per_turn) + bins_per_turn) % bins_per_turn;
+    members[k].push_back(i);
+  }
+  for (const auto& [k, idx] : members) {
+    ErrorBin b;
+    b.centre = static_cast<double>(k) * width;
+    b.low = b.centre - 0.5 * width;
+    if (!circular) b.low = std::max(b.low, 0.0);  // speed and |rates|, |angles| are never negative
+    b.high = b.centre + 0.5 * width;
+    b.epochs = idx.size();
+    if (circular) {
+      double s = 0.0, c = 0.0;
+      for (std::size_t i : idx) {
+        s += std::sin(deg_to_rad(*value[i]));
+        c += std::cos(deg_to_rad(*value[i]));
+      }
+      double m = rad_to_deg(std::atan2(s, c));
+      if (m < 0.0) m += 360.0;
+      b.variable_mean = m;
+    } else {
+      double sum = 0.0;
+      for (std::size_t i : idx) sum += *value[i];
+      b.variable_mean = sum / static_cast<double>(idx.size());
+    }
+    for (int a = 0; a < 3; ++a) {
+      std::vector<double> x;
+      std::vector<std::int64_t> g;
+      for (std::size_t i : idx) {
+        const double v = a == 0 ? d[i].heading_rad : a == 1 ? d[i].pitch_rad : d[i].roll_rad;
+        if (!std::isfinite(v)) continue;
+        x.push_back(v);
+        g.push_back(grid[i]);
+      }
+      (a == 0 ? b.heading : a == 1 ? b.pitch : b.roll) = bin_statistics(x, g);
+    }
+    out.bins.push_back(b);
+  }
+  return out;
+}
+
+}  // namespace
+
+BinAngleStatistics bin_statistics(std::span<const double> values, std::span<const std::int64_t> index) {
+  BinAngleStatistics s;
+  s.n = values.size();
+  if (values.empty()) return s;
+  double mean = 0.0;
+  for (double v : values) mean += v;
+  mean /= static_cast<double>(values.size());
+  double ss = 0.0;
+  for (double v : values) ss += (v - mean) * (v - mean);
+  s.mean_rad = mean;
+  s.std_rad = std::sqrt(ss / static_cast<double>(values.size()));
+  if (values.size() < 2) return s;
+  s.se_white_rad = s.std_rad / std::sqrt(static_cast<double>(values.size()));
+  s.n_eff = effective_sample_size(values, index).n_eff;
+  s.se_rad = s.std_rad / std::sqrt(s.n_eff);
+  return s;
+}
+
+ErrorBins bin_errors(std::span<const EpochDifference> differences, const GnssSeries& series,
+                     std::span<const std::optional<double>> speed_mps, const ErrorBinOptions& o,
+                     std::string speed_source) {
+  for (double w : {o.heading_width_deg, o.turn_rate_width_deg_s, o.speed_width_kn, o.roll_width_deg, o.pitch_width_deg}) {
+    if (!(w > 0.0) || !std::isfinite(w)) throw std::invalid_argument("bin_errors: bin widths must be positive");
+  }
+  const double per_turn = 360.0 / o.heading_width_deg;
+  if (std::abs(per_turn - std::round(per_turn)) > 1e-9) {
+    throw std::invalid_argument("bin_errors: the heading bin width must divide 360");
+  }
+  if (!speed_mps.empty() && speed_mps.size() != series.size()) {
+    throw std::invalid_argument("bin_errors: speed_mps must have one value per epoch of the series");
+  }
+
+  // The series epoch of each difference (both in time order), for the rate and the speed.
+  const std::vector<std::optional<Eigen::Vector3d>> rates = attitude_rates(series);
+  const std::size_t n = differences.size();
+  std::vector<std::optional<double>> heading(n), turn(n), speed(n), roll(n), pitch(n);
+  std::vector<Time> times;
+  times.reserve(n);
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const EpochDifference& d = differences[i];
+    times.push_back(d.time);
+    heading[i] = rad_to_deg(d.gnss.heading_rad);
+    roll[i] = std::abs(rad_to_deg(d.gnss.roll_rad));
+    pitch[i] = std::abs(rad_to_deg(d.gnss.pitch_rad));
+    while (j < series.size() && seconds_between(series.time[j], d.time) < 0.0) ++j;
+    if (j < series.size() && series.time[j] == d.time) {
+      if (rates[j]) turn[i] = std::abs(rad_to_deg((*rates[j])[0]));
+      if (!speed_mps.empty() && speed_mps[j]) speed[i] = *speed_mps[j] / kKnotMps;
+    }
+  }
+  const TimeGrid grid = time_grid(times);
+
+  ErrorBins out;
+  out.heading = bin_variable("heading", "deg", o.heading_width_deg, true, heading, differences, grid.index);
+  out.turn_rate = bin_variable("turn_rate", "deg/s", o.turn_rate_width_deg_s, false, turn, differences, grid.index);
+  out.speed = bin_variable("speed", "kn", o.speed_width_kn, false, speed, differences, grid.index);
+  out.roll = bin_variable("roll", "deg", o.roll_width_deg, false, roll, differences, grid.index);
+  out.pitch = bin_variable("pitch", "deg", o.pitch_width_deg, false, pitch, differences, grid.index);
+  out.speed_source = speed_mps.empty() ? std::string() : std::move(speed_source);
+  return out;
+}
+
+}  // namespace attcal::calibration
