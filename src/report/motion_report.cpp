@@ -90,7 +90,8 @@ void add_soundings_json(const calibration::SoundingAssessment& s, nlohmann::json
                       {"corrected", {{"tvu_share", number(o.corrected_tvu_share)}, {"thu_share", number(o.corrected_thu_share)}}}});
   }
   summary["soundings"] = {{"depth_m", s.geometry.depth_m},
-                          {"beam_angle_deg", rad_to_deg(s.geometry.beam_angle_rad)},
+                          // The survey's degrees, to the nanodegree: free of the radian round trip.
+                          {"beam_angle_deg", std::round(rad_to_deg(s.geometry.beam_angle_rad) * 1e9) / 1e9},
                           {"sigma_arcsec", {{"installed", sigma_json(s.installed_sigma)}, {"corrected", sigma_json(s.corrected_sigma)}}},
                           {"installed", error_json(s.installed)},
                           {"corrected", error_json(s.corrected)},
