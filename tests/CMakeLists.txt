@@ -55,9 +55,12 @@ attcal_test(plan_test SOURCES plan/predicted_precision_test.cpp plan/plan_monte_
 add_subdirectory(cli)
 add_subdirectory(bad_input)
 
-# The installed tree: CMake package (shared and static), pkg-config, and the installed demo.
-add_test(NAME package.install_and_consume
-         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package-check -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check.cmake)
-set_tests_properties(package.install_and_consume PROPERTIES LABELS package TIMEOUT 600)
+# The installed tree: CMake package (shared and static), pkg-config, and the installed demo. Not
+# in a sanitizer build: its libraries need the sanitizer runtime, which a consumer does not link.
+if(NOT ATTCAL_SANITIZE)
+  add_test(NAME package.install_and_consume
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package-check -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check.cmake)
+  set_tests_properties(package.install_and_consume PROPERTIES LABELS package TIMEOUT 600)
+endif()

@@ -28,7 +28,9 @@ std::int64_t to_ns(double seconds) { return std::llround(seconds * 1e9); }
 // Days since 1980-01-06 of a UTC calendar date; nullopt when not a date.
 std::optional<std::int64_t> day_number(int year, int month, int day) {
   namespace chr = std::chrono;
-  if (month < 1 || month > 12 || day < 1 || day > 31) return std::nullopt;
+  if (year < Time::kMinYear || year > Time::kMaxYear || month < 1 || month > 12 || day < 1 || day > 31) {
+    return std::nullopt;
+  }
   if (!chr::year_month_day{chr::year{year} / chr::month{static_cast<unsigned>(month)} / chr::day{static_cast<unsigned>(day)}}
            .ok()) {
     return std::nullopt;

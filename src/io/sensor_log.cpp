@@ -26,8 +26,10 @@ class SampleClock {
   SampleClock(const SensorReadOptions& o, const std::string& source)
       : source_(o.time_source), scale_(o.time_scale), has_date_(o.has_date), reference_(o.date_reference) {
     if (!has_date_) return;
-    const bool in_range = o.month >= 1 && o.month <= 12 && o.day >= 1 && o.day <= 31;
-    const Time t = Time::from_calendar({o.year, in_range ? o.month : 1, in_range ? o.day : 1, 0, 0, 0.0}, scale_);
+    const bool in_range = o.year >= Time::kMinYear && o.year <= Time::kMaxYear && o.month >= 1 && o.month <= 12 &&
+                          o.day >= 1 && o.day <= 31;
+    const Time t =
+        Time::from_calendar({in_range ? o.year : 2000, in_range ? o.month : 1, in_range ? o.day : 1, 0, 0, 0.0}, scale_);
     const CalendarTime back = t.calendar();
     if (!in_range || back.year != o.year || back.month != o.month || back.day != o.day) {
       throw InputError(source, 0, "invalid sensor date " + std::to_string(o.year) + "-" + std::to_string(o.month) +

@@ -112,7 +112,9 @@ bool parse_iso(std::string_view s, TimeScale scale, Time& out) {
       !parse_int(s.substr(8, 2), c.day)) {
     return false;
   }
-  if (c.month < 1 || c.month > 12 || c.day < 1 || c.day > 31) return false;
+  if (c.year < Time::kMinYear || c.year > Time::kMaxYear || c.month < 1 || c.month > 12 || c.day < 1 || c.day > 31) {
+    return false;
+  }
   if (!chr::year_month_day{chr::year{c.year} / chr::month{static_cast<unsigned>(c.month)} /
                            chr::day{static_cast<unsigned>(c.day)}}
            .ok()) {

@@ -161,6 +161,10 @@ TEST(SensorDate, InvalidDateOptionIsAnInputError) {
   EXPECT_THROW(parse_sensor_log(kHdt, "test", o), InputError);
   o.month = 13;
   EXPECT_THROW(parse_sensor_log(kHdt, "test", o), InputError);
+  o.month = 2;
+  o.day = 1;
+  o.year = 9014;  // beyond what a Time represents
+  EXPECT_THROW(parse_sensor_log(kHdt, "test", o), InputError);
 }
 
 TEST(SensorLines, BlankCrLfUncheckedAndGarbage) {

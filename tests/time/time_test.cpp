@@ -46,6 +46,16 @@ TEST(Time, FormatsIsoWithRoundingIntoTheNextMinute) {
   EXPECT_EQ(format_iso(t, 0), "2014-08-01T00:01:00");
 }
 
+TEST(Time, IsoYearsOutsideTheRepresentableRangeAreRejected) {
+  // A damaged digit turns 2014 into 9014: 7000 years of nanoseconds overflow int64.
+  Time t;
+  EXPECT_FALSE(parse_iso("9014-08-01T00:00:00.814Z", TimeScale::utc, t));
+  EXPECT_FALSE(parse_iso("1066-10-14", TimeScale::utc, t));
+  EXPECT_TRUE(parse_iso("2200-12-31T23:59:59Z", TimeScale::utc, t));
+  EXPECT_TRUE(parse_iso("1900-01-01", TimeScale::utc, t));
+  EXPECT_EQ(format_iso(t, 0), "1900-01-01T00:00:00");
+}
+
 TEST(Time, ParsesIsoWithAnyDecimals) {
   Time t;
   ASSERT_TRUE(parse_iso("2014-08-01T00:00:00.814000Z", TimeScale::utc, t));

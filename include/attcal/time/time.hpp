@@ -38,8 +38,14 @@ class Time {
   constexpr Time() = default;
   constexpr Time(std::int64_t ns_since_epoch, TimeScale scale) : ns_(ns_since_epoch), scale_(scale) {}
 
+  /// Calendar years a Time represents (int64 nanoseconds since 1980 reach 1688-2272); readers
+  /// reject dates outside them.
+  static constexpr int kMinYear = 1900;
+  static constexpr int kMaxYear = 2200;
+
   /// From a calendar date and time on the given scale's calendar. Fields are not range-checked
-  /// here: readers validate what they parse and report it against the input line.
+  /// here (a year outside [kMinYear, kMaxYear] overflows): readers validate what they parse and
+  /// report it against the input line.
   static Time from_calendar(const CalendarTime& c, TimeScale scale);
   /// From GPS week (since 1980-01-06, no rollover) and time of week in seconds; GPST.
   static Time from_gps_week_tow(int week, double tow_s);
