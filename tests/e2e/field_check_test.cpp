@@ -15,6 +15,7 @@
 #include "attcal/io/survey.hpp"
 #include "attcal/io/text_file.hpp"
 #include "attcal/sim/simulate.hpp"
+#include "attcal/trial/outputs.hpp"
 #include "attcal/trial/trial_run.hpp"
 
 namespace attcal {
@@ -81,12 +82,7 @@ TEST_F(FieldCheck, TheCorrectedLogAgreesWithTheGnss) {
   EXPECT_EQ(counts.lines, counts.corrected + counts.unchanged + counts.uncorrectable);
   EXPECT_EQ(counts.uncorrectable, 0U);
   const fs::path corrected_file = dir_ / "mru" / "corrected.nmea";
-  {
-    std::FILE* f = std::fopen(corrected_file.c_str(), "wb");
-    ASSERT_NE(f, nullptr);
-    std::fwrite(corrected.data(), 1, corrected.size(), f);
-    std::fclose(f);
-  }
+  trial::write_output_file(corrected_file.parent_path().string(), corrected_file.filename().string(), corrected);
   io::Survey after_survey = survey_;
   after_survey.sensor->file = corrected_file.string();
   const trial::TrialRun after = trial::run_trial(after_survey);

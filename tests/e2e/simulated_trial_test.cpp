@@ -16,10 +16,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -31,6 +29,7 @@
 #include "attcal/sim/simulate.hpp"
 #include "attcal/trial/solve_epoch.hpp"
 #include "attcal/trial/trial_run.hpp"
+#include "sim/sim_test_support.hpp"
 
 namespace attcal {
 namespace {
@@ -46,17 +45,10 @@ struct TruthRow {
 
 /// truth.csv keyed by its GPST epoch in whole milliseconds.
 std::map<std::int64_t, TruthRow> read_truth(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);  // header
   std::map<std::int64_t, TruthRow> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string field;
-    std::vector<std::string> f;
-    while (std::getline(ss, field, ',')) f.push_back(field);
+  for (const std::vector<std::string>& f : sim::testing::read_csv_rows(file.string())) {
     Time t;
-    if (f.size() < 10 || !parse_iso(f[0], TimeScale::gpst, t)) throw std::runtime_error("truth.csv: " + line);
+    if (f.size() < 10 || !parse_iso(f[0], TimeScale::gpst, t)) throw std::runtime_error("truth.csv: " + f.front());
     TruthRow r;
     r.heading_deg = std::stod(f[1]);
     r.pitch_deg = std::stod(f[2]);
