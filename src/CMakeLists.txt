@@ -3,6 +3,7 @@
 add_subdirectory(core)
 add_subdirectory(time)
 add_subdirectory(geodesy)
+add_subdirectory(gnss)
 add_subdirectory(attitude)
 add_subdirectory(calibration)
 add_subdirectory(io)

@@ -1,0 +1,13 @@
+attcal_module(gnss
+  SOURCES
+    satellite.cpp
+    time_systems.cpp
+    read_report.cpp
+    line_source.cpp
+    # observation files
+    observation.cpp
+    obs_header_parser.cpp
+    rinex_obs_reader.cpp
+    rinex3_epochs.cpp
+    rinex2_epochs.cpp
+  DEPS attcal::geodesy attcal::time attcal::core Eigen3::Eigen)
