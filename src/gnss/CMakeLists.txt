@@ -10,4 +10,6 @@ attcal_module(gnss
     rinex_obs_reader.cpp
     rinex3_epochs.cpp
     rinex2_epochs.cpp
+    # navigation files
+    rinex_nav_reader.cpp
   DEPS attcal::geodesy attcal::time attcal::core Eigen3::Eigen)
