@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libgeographiclib-dev libfmt-dev nlohmann-json3-dev libtomlplusplus-dev libcli11-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   pkg-config dpkg-dev file
+  rtklib  # rnx2rtkp: the peer solutions the gnss tests compare against
 )
 
 missing=()

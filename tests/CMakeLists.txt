@@ -52,8 +52,7 @@ attcal_test(diagnostics_test SOURCES diagnostics/latency_misalignment_test.cpp d
             LIBS attcal::trial attcal::sim)
 attcal_test(plan_test SOURCES plan/predicted_precision_test.cpp plan/plan_monte_carlo_test.cpp plan/precision_table_test.cpp
             plan/bias_resolution_test.cpp plan/plan_rendering_test.cpp LIBS attcal::plan fmt::fmt nlohmann_json::nlohmann_json)
-attcal_test(gnss_test SOURCES gnss/rinex_obs_test.cpp gnss/rinex_obs_real_test.cpp gnss/rinex_nav_test.cpp
-            LIBS attcal::gnss)
+add_subdirectory(gnss)
 add_subdirectory(cli)
 add_subdirectory(bad_input)
 

@@ -12,4 +12,8 @@ attcal_module(gnss
     rinex2_epochs.cpp
     # navigation files
     rinex_nav_reader.cpp
+    # satellite orbits and clocks
+    broadcast_orbit.cpp
+    ephemeris_store.cpp
+    emission.cpp
   DEPS attcal::geodesy attcal::time attcal::core Eigen3::Eigen)

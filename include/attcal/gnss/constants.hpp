@@ -82,7 +82,7 @@ inline constexpr double kGlonassTimeMinusUtcSeconds = 3.0 * 3600.0;
 /// [GLO], so an ephemeris serves the 15 min each side of it.
 inline constexpr double kGlonassFitMinutes = 30.0;
 /// Integration step of the GLONASS equations of motion, s (RK4, [GLO A.3.1.2]); its truncation
-/// error over 15 min is micrometres (tests/gnss/orbit_reference_test.cpp).
+/// error over 15 min is below a millimetre (tests/gnss/orbit_reference_test.cpp).
 inline constexpr double kGlonassStepSeconds = 60.0;
 /// FDMA carriers of frequency number k: f = f0 + k df, Hz [GLO 3.3].
 inline constexpr double kGlonassG1Base = 1602.0e6;
