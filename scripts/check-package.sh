@@ -17,6 +17,8 @@ out=$(mktemp -d)
 (cd "$out" && /usr/bin/attcal --version && /usr/bin/attcal demo --out demo-out > report.txt)
 grep -q "Table 3" "$out/report.txt"
 test -s "$out/demo-out/summary.json"
-test -f /usr/share/man/man1/attcal-run.1
+test -f /usr/share/man/man1/attcal-run.1.gz
+zcat /usr/share/man/man1/attcal-run.1.gz | grep -q "strict"
+test -f /usr/share/doc/attcal/survey-file.md
 pkg-config --exists attcal
 echo "check-package: the installed attcal ran its demo ($out/demo-out)"

@@ -34,7 +34,8 @@ attcal_test(calibration_diagnostics_test SOURCES calibration/autocorrelation_tes
             calibration/correction_uncertainty_test.cpp calibration/latency_test.cpp calibration/misalignment_test.cpp
             calibration/error_bins_test.cpp calibration/sounding_uncertainty_test.cpp
             LIBS attcal::calibration)
-attcal_test(io_test SOURCES io/nmea_sentence_test.cpp io/text_file_test.cpp io/survey_test.cpp LIBS attcal::io)
+attcal_test(io_test SOURCES io/nmea_sentence_test.cpp io/text_file_test.cpp io/survey_test.cpp io/survey_schema_test.cpp
+            LIBS attcal::io)
 attcal_test(io_positions_test SOURCES io/rtklib_pos_test.cpp io/nmea_positions_test.cpp io/position_csv_test.cpp
             io/position_real_data_test.cpp io/position_accounting_test.cpp
             LIBS attcal::io GeographicLib::GeographicLib)

@@ -16,11 +16,13 @@ add_custom_command(OUTPUT ${data_mirror}/.stamp
   DEPENDS ${attcal_data} COMMENT "Data beside the executable")
 add_custom_target(attcal_data ALL DEPENDS ${data_mirror}/.stamp)
 
-# Manual pages from the CLI definitions (man_page.hpp).
+# Manual pages from the CLI definitions (man_page.hpp), installed gzipped.
 set(man_dir ${PROJECT_BINARY_DIR}/man)
-add_custom_command(OUTPUT ${man_dir}/attcal.1
+set(man_gz_dir ${PROJECT_BINARY_DIR}/man-gz)
+add_custom_command(OUTPUT ${man_dir}/attcal.1 ${man_gz_dir}/attcal.1.gz
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${man_dir}
   COMMAND attcal --man-pages ${man_dir}
-  DEPENDS attcal COMMENT "Manual pages")
-add_custom_target(attcal_man ALL DEPENDS ${man_dir}/attcal.1)
-install(DIRECTORY ${man_dir}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime)
+  COMMAND ${CMAKE_COMMAND} -DMAN_DIR=${man_dir} -DOUT_DIR=${man_gz_dir} -P ${CMAKE_CURRENT_SOURCE_DIR}/gzip_man_pages.cmake
+  DEPENDS attcal ${CMAKE_CURRENT_SOURCE_DIR}/gzip_man_pages.cmake COMMENT "Manual pages")
+add_custom_target(attcal_man ALL DEPENDS ${man_dir}/attcal.1 ${man_gz_dir}/attcal.1.gz)
+install(DIRECTORY ${man_gz_dir}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime)

@@ -3,6 +3,7 @@ attcal_module(io
     nmea_sentence.cpp
     position_record.cpp
     text_file.cpp
+    survey_schema.cpp
     survey.cpp
     # antenna-position readers
     position_covariance.cpp
@@ -24,4 +25,4 @@ attcal_module(io
     sensor_log.cpp
     sensor_correct.cpp
   DEPS attcal::core attcal::time attcal::geodesy attcal::attitude Eigen3::Eigen
-  PRIVATE_DEPS tomlplusplus::tomlplusplus)
+  PRIVATE_DEPS tomlplusplus::tomlplusplus fmt::fmt)

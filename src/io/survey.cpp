@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <initializer_list>
+#include <stdexcept>
 #include <toml++/toml.h>
 
 #include "attcal/core/error.hpp"
+#include "attcal/io/survey_schema.hpp"
 #include "attcal/io/text_file.hpp"
 
 namespace attcal::io {
@@ -14,35 +16,36 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Reads one TOML table, rejecting keys it was not asked about and values of the wrong type,
-/// always naming the file and line.
+/// Reads one TOML table against its definition (survey_schema.hpp): keys it does not define,
+/// values of the wrong type, out of their range or not one of their words are errors naming the
+/// file and line. Reading a key the definition lacks is a programming error (std::logic_error).
 class TableReader {
  public:
-  TableReader(const toml::table& table, std::string name, const std::string& file)
-      : table_(table), name_(std::move(name)), file_(file) {}
+  TableReader(const toml::table& table, const SurveySection& section, const std::string& file)
+      : table_(table), section_(section), file_(file) {}
 
-  /// Every key of the table must be one of these.
-  void allow(std::initializer_list<std::string_view> keys) const {
+  /// Every key of the table must be one the section defines.
+  void allow() const {
     for (const auto& [key, node] : table_) {
       bool known = false;
-      for (std::string_view k : keys) known = known || key.str() == k;
+      for (const SurveyKey& k : section_.keys) known = known || key.str() == k.name;
       if (!known) {
         throw InputError(file_, line(node), "unknown key '" + std::string(key.str()) + "' in " + where());
       }
     }
   }
 
-  bool has(std::string_view key) const { return table_.contains(key); }
+  bool has(std::string_view key) const { return table_.contains(define(key).name); }
 
   std::optional<std::string> string(std::string_view key) const {
-    const toml::node* n = table_.get(key);
+    const toml::node* n = table_.get(define(key).name);
     if (!n) return std::nullopt;
     if (!n->is_string()) fail(*n, key, "a string");
     return n->as_string()->get();
   }
 
   std::optional<double> number(std::string_view key) const {
-    const toml::node* n = table_.get(key);
+    const toml::node* n = table_.get(define(key).name);
     if (!n) return std::nullopt;
     if (n->is_floating_point()) return n->as_floating_point()->get();
     if (n->is_integer()) return static_cast<double>(n->as_integer()->get());
@@ -50,40 +53,54 @@ class TableReader {
   }
 
   std::optional<bool> boolean(std::string_view key) const {
-    const toml::node* n = table_.get(key);
+    const toml::node* n = table_.get(define(key).name);
     if (!n) return std::nullopt;
     if (!n->is_boolean()) fail(*n, key, "true or false");
     return n->as_boolean()->get();
   }
 
+  /// The sub-table `key`, read against the section `<this section>.<key>`.
   std::optional<TableReader> table(std::string_view key) const {
-    const toml::node* n = table_.get(key);
+    const toml::node* n = table_.get(define(key).name);
     if (!n) return std::nullopt;
     if (!n->is_table()) fail(*n, key, "a table");
-    return TableReader(*n->as_table(), name_.empty() ? std::string(key) : name_ + "." + std::string(key), file_);
+    const std::string sub = section_.name.empty() ? std::string(key) : std::string(section_.name) + "." + std::string(key);
+    return TableReader(*n->as_table(), survey_section(sub), file_);
   }
 
   const toml::array* array(std::string_view key) const {
-    const toml::node* n = table_.get(key);
+    const toml::node* n = table_.get(define(key).name);
     if (!n) return nullptr;
     if (!n->is_array()) fail(*n, key, "an array");
     return n->as_array();
   }
 
-  /// A number that must satisfy lo <= v <= hi (or lo < v when open_low).
-  double checked(std::string_view key, double fallback, double lo, double hi, bool open_low = false) const {
+  /// A number within the key's range, or the fallback when absent.
+  double checked(std::string_view key, double fallback) const {
     const auto v = number(key);
     if (!v) return fallback;
-    if (!(open_low ? *v > lo : *v >= lo) || !(*v <= hi)) {
-      throw InputError(file_, line(*table_.get(key)),
-                       where() + "." + std::string(key) + " = " + std::to_string(*v) + " is out of range");
+    const SurveyRange& range = define(key).range.value();
+    if (!range.contains(*v)) {
+      throw InputError(file_, line_of(key),
+                       where() + "." + std::string(key) + " = " + std::to_string(*v) + " is out of range " + range.text());
     }
     return *v;
   }
 
-  /// One of the allowed words.
+  /// A whole number within the key's range, or the fallback when absent.
+  int whole(std::string_view key, int fallback) const {
+    const double v = checked(key, fallback);
+    if (v != static_cast<double>(static_cast<int>(v))) fail(*table_.get(key), key, "a whole number");
+    return static_cast<int>(v);
+  }
+
+  /// One of the key's words, mapped to its value; `words` must list the definition's words in order.
   template <class Enum>
   Enum choice(std::string_view key, Enum fallback, std::initializer_list<std::pair<std::string_view, Enum>> words) const {
+    const SurveyKey& k = define(key);
+    bool same = words.size() == k.words.size();
+    for (std::size_t i = 0; same && i < k.words.size(); ++i) same = (words.begin() + i)->first == k.words[i];
+    if (!same) throw std::logic_error("survey: the words of " + where() + "." + std::string(key) + " differ from its definition");
     const auto s = string(key);
     if (!s) return fallback;
     std::string list;
@@ -91,14 +108,14 @@ class TableReader {
       if (*s == w) return e;
       list += (list.empty() ? "" : ", ") + std::string(w);
     }
-    throw InputError(file_, line(*table_.get(key)),
-                     where() + "." + std::string(key) + " = \"" + *s + "\" is not one of: " + list);
+    throw InputError(file_, line_of(key), where() + "." + std::string(key) + " = \"" + *s + "\" is not one of: " + list);
   }
 
   std::size_t line_of(std::string_view key) const { return line(*table_.get(key)); }
   std::size_t line() const { return table_.source().begin.line; }
-  std::string where() const { return name_.empty() ? "the top level" : "[" + name_ + "]"; }
+  std::string where() const { return section_.name.empty() ? "the top level" : "[" + std::string(section_.name) + "]"; }
   const std::string& file() const { return file_; }
+  const SurveySection& section() const { return section_; }
 
   [[noreturn]] void fail(const toml::node& n, std::string_view key, std::string_view expected) const {
     throw InputError(file_, line(n), where() + "." + std::string(key) + " must be " + std::string(expected));
@@ -106,9 +123,10 @@ class TableReader {
 
  private:
   static std::size_t line(const toml::node& n) { return n.source().begin.line; }
+  const SurveyKey& define(std::string_view key) const { return section_.key(key); }
 
   const toml::table& table_;
-  std::string name_;
+  const SurveySection& section_;
   const std::string& file_;
 };
 
@@ -145,17 +163,17 @@ Eigen::Vector3d read_xyz(const TableReader& t) {
 }
 
 void read_antennas(const TableReader& t, Survey& s) {
-  t.allow({"frame", "sigma_m", "antenna"});
+  t.allow();
   enum class Frame { xstbd_yfwd_zup, xfwd_ystbd_zdown };
   const Frame frame = t.choice("frame", Frame::xstbd_yfwd_zup,
                                {{"xstbd-yfwd-zup", Frame::xstbd_yfwd_zup}, {"xfwd-ystbd-zdown", Frame::xfwd_ystbd_zdown}});
-  s.sigma_m = t.checked("sigma_m", s.sigma_m, 0.0, 1.0, true);
+  s.sigma_m = t.checked("sigma_m", s.sigma_m);
   const toml::array* list = t.array("antenna");
   if (!list) throw InputError(s.path, t.line(), "[antennas] has no [[antennas.antenna]] entries");
   for (const toml::node& node : *list) {
     if (!node.is_table()) throw InputError(s.path, node.source().begin.line, "[[antennas.antenna]] must be tables");
-    const TableReader a(*node.as_table(), "antennas.antenna", s.path);
-    a.allow({"name", "xyz_m", "positions"});
+    const TableReader a(*node.as_table(), survey_section("antennas.antenna"), s.path);
+    a.allow();
     SurveyAntenna antenna;
     antenna.line = a.line();
     antenna.name = a.string("name").value_or("");
@@ -186,31 +204,31 @@ void read_antennas(const TableReader& t, Survey& s) {
 }
 
 void read_gnss(const TableReader& t, Survey& s) {
-  t.allow({"format", "min_quality", "max_time_offset_s", "covariance", "sigma_floor_m", "date"});
+  t.allow();
   GnssSection& g = s.gnss;
   g.format = t.choice("format", g.format,
                       {{"rtklib-pos", GnssFormat::rtklib_pos}, {"nmea", GnssFormat::nmea}, {"csv", GnssFormat::csv}});
   g.min_quality = t.choice("min_quality", g.min_quality,
                            {{"fix", PositionQuality::fixed}, {"float", PositionQuality::floating}});
-  g.max_time_offset_s = t.checked("max_time_offset_s", g.max_time_offset_s, 0.0, 0.5);
+  g.max_time_offset_s = t.checked("max_time_offset_s", g.max_time_offset_s);
   g.covariance = t.choice("covariance", g.covariance,
                           {{"correlated", BaselineCovariance::correlated}, {"independent", BaselineCovariance::independent}});
-  g.sigma_floor_m = t.checked("sigma_floor_m", g.sigma_floor_m, 0.0, 1.0, true);
+  g.sigma_floor_m = t.checked("sigma_floor_m", g.sigma_floor_m);
   if (t.has("date")) g.date = parse_date(t, "date");
 }
 
 void read_adjustment(const TableReader& t, Survey& s) {
-  t.allow({"significance", "outlier_significance", "max_iterations", "exclude_outliers"});
+  t.allow();
   AdjustmentSection& a = s.adjustment;
-  a.significance = t.checked("significance", a.significance, 0.0, 0.5, true);
-  a.outlier_significance = t.checked("outlier_significance", a.outlier_significance, 0.0, 0.5, true);
-  a.max_iterations = static_cast<int>(t.checked("max_iterations", a.max_iterations, 1, 100));
+  a.significance = t.checked("significance", a.significance);
+  a.outlier_significance = t.checked("outlier_significance", a.outlier_significance);
+  a.max_iterations = t.whole("max_iterations", a.max_iterations);
   a.exclude_outliers = t.boolean("exclude_outliers").value_or(a.exclude_outliers);
+  a.max_angle_sd_deg = t.checked("max_angle_sd_deg", a.max_angle_sd_deg);
 }
 
 void read_sensor(const TableReader& t, Survey& s) {
-  t.allow({"file", "format", "time_scale", "time_source", "latency_s", "max_gap_s", "nominal_arcsec", "flip_heading",
-           "flip_pitch", "flip_roll", "heading_offset_deg", "roll_definition", "date"});
+  t.allow();
   SensorSection x;
   const auto file = t.string("file");
   if (!file) throw InputError(s.path, t.line(), "[sensor] needs file = \"...\"");
@@ -221,26 +239,25 @@ void read_sensor(const TableReader& t, Survey& s) {
   x.time_source = t.choice("time_source", x.time_source,
                            {{"auto", SensorTimeSource::automatic}, {"sentence", SensorTimeSource::sentence},
                             {"logger", SensorTimeSource::logger}});
-  x.latency_s = t.checked("latency_s", x.latency_s, -10.0, 10.0);
-  x.max_gap_s = t.checked("max_gap_s", x.max_gap_s, 0.0, 60.0, true);
+  x.latency_s = t.checked("latency_s", x.latency_s);
+  x.max_gap_s = t.checked("max_gap_s", x.max_gap_s);
   if (const auto nominal = t.table("nominal_arcsec")) {
-    nominal->allow({"heading", "pitch", "roll"});
-    x.nominal_heading_arcsec = nominal->checked("heading", x.nominal_heading_arcsec, 0.0, 1e6, true);
-    x.nominal_pitch_arcsec = nominal->checked("pitch", x.nominal_pitch_arcsec, 0.0, 1e6, true);
-    x.nominal_roll_arcsec = nominal->checked("roll", x.nominal_roll_arcsec, 0.0, 1e6, true);
+    nominal->allow();
+    x.nominal_heading_arcsec = nominal->checked("heading", x.nominal_heading_arcsec);
+    x.nominal_pitch_arcsec = nominal->checked("pitch", x.nominal_pitch_arcsec);
+    x.nominal_roll_arcsec = nominal->checked("roll", x.nominal_roll_arcsec);
   }
   x.flip_heading = t.boolean("flip_heading").value_or(false);
   x.flip_pitch = t.boolean("flip_pitch").value_or(false);
   x.flip_roll = t.boolean("flip_roll").value_or(false);
-  x.heading_offset_deg = t.checked("heading_offset_deg", 0.0, -360.0, 360.0);
+  x.heading_offset_deg = t.checked("heading_offset_deg", 0.0);
   x.roll_definition = t.choice("roll_definition", x.roll_definition, {{"euler", SensorRoll::euler}, {"tss", SensorRoll::tss}});
   if (t.has("date")) x.date = parse_date(t, "date");
   s.sensor = std::move(x);
 }
 
 void read_plan(const TableReader& t, Survey& s) {
-  t.allow({"gnss_sigma_enu_m", "heading_step_deg", "pitch_amplitude_deg", "roll_amplitude_deg", "duration_s",
-           "rate_hz", "correlation_time_s", "confidence", "sensor_noise_arcsec"});
+  t.allow();
   PlanSection p;
   p.line = t.line();
   const toml::array* sigma = t.array("gnss_sigma_enu_m");
@@ -257,37 +274,39 @@ void read_plan(const TableReader& t, Survey& s) {
     } else {
       throw InputError(s.path, sigma_line, "[plan].gnss_sigma_enu_m must have three numbers [e, n, u]");
     }
-    if (!(v > 0.0 && v <= 1.0)) {
+    const SurveyRange& range = t.section().key("gnss_sigma_enu_m").range.value();
+    if (!range.contains(v)) {
       throw InputError(s.path, sigma_line,
-                       "[plan].gnss_sigma_enu_m[" + std::to_string(i) + "] = " + std::to_string(v) + " is out of range (0, 1]");
+                       "[plan].gnss_sigma_enu_m[" + std::to_string(i) + "] = " + std::to_string(v) + " is out of range " +
+                           range.text());
     }
     p.gnss_sigma_enu_m[static_cast<Eigen::Index>(i)] = v;
   }
-  p.heading_step_deg = t.checked("heading_step_deg", p.heading_step_deg, 0.0, 90.0, true);
-  p.pitch_amplitude_deg = t.checked("pitch_amplitude_deg", p.pitch_amplitude_deg, 0.0, 45.0);
-  p.roll_amplitude_deg = t.checked("roll_amplitude_deg", p.roll_amplitude_deg, 0.0, 45.0);
-  p.duration_s = t.checked("duration_s", p.duration_s, 0.0, 1e6, true);
-  p.rate_hz = t.checked("rate_hz", p.rate_hz, 0.0, 100.0, true);
-  p.correlation_time_s = t.checked("correlation_time_s", p.correlation_time_s, 0.0, 1e5);
-  p.confidence = t.checked("confidence", p.confidence, 0.0, 1.0 - 1e-9, true);
+  p.heading_step_deg = t.checked("heading_step_deg", p.heading_step_deg);
+  p.pitch_amplitude_deg = t.checked("pitch_amplitude_deg", p.pitch_amplitude_deg);
+  p.roll_amplitude_deg = t.checked("roll_amplitude_deg", p.roll_amplitude_deg);
+  p.duration_s = t.checked("duration_s", p.duration_s);
+  p.rate_hz = t.checked("rate_hz", p.rate_hz);
+  p.correlation_time_s = t.checked("correlation_time_s", p.correlation_time_s);
+  p.confidence = t.checked("confidence", p.confidence);
   if (p.duration_s * p.rate_hz < 1.0) {
     throw InputError(s.path, t.has("duration_s") ? t.line_of("duration_s") : t.line(),
                      "[plan] duration_s * rate_hz = " + std::to_string(p.duration_s * p.rate_hz) +
                          ": the trial has no epoch");
   }
   if (const auto noise = t.table("sensor_noise_arcsec")) {
-    noise->allow({"heading", "pitch", "roll"});
-    p.sensor_noise_heading_arcsec = noise->checked("heading", 0.0, 0.0, 1e6);
-    p.sensor_noise_pitch_arcsec = noise->checked("pitch", 0.0, 0.0, 1e6);
-    p.sensor_noise_roll_arcsec = noise->checked("roll", 0.0, 0.0, 1e6);
+    noise->allow();
+    p.sensor_noise_heading_arcsec = noise->checked("heading", 0.0);
+    p.sensor_noise_pitch_arcsec = noise->checked("pitch", 0.0);
+    p.sensor_noise_roll_arcsec = noise->checked("roll", 0.0);
   }
   s.plan = p;
 }
 
 void read_soundings(const TableReader& t, Survey& s) {
-  t.allow({"depth_m", "beam_angle_deg"});
-  s.soundings.depth_m = t.checked("depth_m", s.soundings.depth_m, 0.0, 12000.0, true);
-  s.soundings.beam_angle_deg = t.checked("beam_angle_deg", s.soundings.beam_angle_deg, 0.0, 85.0);
+  t.allow();
+  s.soundings.depth_m = t.checked("depth_m", s.soundings.depth_m);
+  s.soundings.beam_angle_deg = t.checked("beam_angle_deg", s.soundings.beam_angle_deg);
 }
 
 }  // namespace
@@ -302,8 +321,8 @@ Survey parse_survey(std::string_view text, const std::string& path) {
   } catch (const toml::parse_error& e) {
     throw InputError(path, e.source().begin.line, std::string(e.description()));
   }
-  const TableReader top(root, "", path);
-  top.allow({"antennas", "gnss", "adjustment", "sensor", "output", "plan", "soundings"});
+  const TableReader top(root, survey_section(""), path);
+  top.allow();
   s.last_line = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) +
                 (text.empty() || text.back() == '\n' ? 0 : 1);
   const auto antennas = top.table("antennas");
@@ -313,7 +332,7 @@ Survey parse_survey(std::string_view text, const std::string& path) {
   if (const auto adjustment = top.table("adjustment")) read_adjustment(*adjustment, s);
   if (const auto sensor = top.table("sensor")) read_sensor(*sensor, s);
   if (const auto output = top.table("output")) {
-    output->allow({"dir"});
+    output->allow();
     if (const auto d = output->string("dir")) s.output_dir = resolve(s.dir, *d);
   }
   if (const auto plan = top.table("plan")) read_plan(*plan, s);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "attcal/trial/attitude_run.hpp"
 
+#include "attcal/core/angle.hpp"
 #include "attcal/io/nmea_positions.hpp"
 #include "attcal/io/position_csv.hpp"
 #include "attcal/io/rtklib_pos.hpp"
@@ -35,6 +36,7 @@ SolveOptions solve_options(const io::Survey& survey) {
   o.adjustment.significance = survey.adjustment.significance;
   o.adjustment.outlier_significance = survey.adjustment.outlier_significance;
   o.adjustment.max_iterations = survey.adjustment.max_iterations;
+  o.adjustment.max_angle_sd_rad = deg_to_rad(survey.adjustment.max_angle_sd_deg);
   o.exclude_outliers = survey.adjustment.exclude_outliers;
   return o;
 }

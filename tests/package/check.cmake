@@ -17,7 +17,7 @@ endfunction()
 
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 foreach(f bin/attcal include/attcal/attitude/gauss_helmert.hpp share/attcal/demo/survey.toml
-          share/man/man1/attcal.1 share/man/man1/attcal-run.1)
+          share/man/man1/attcal.1.gz share/man/man1/attcal-run.1.gz share/doc/attcal/survey-file.md)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "not installed: ${f}")
   endif()

@@ -8,6 +8,7 @@
 #include "attcal/attitude/gauss_helmert.hpp"
 #include "attcal/core/angle.hpp"
 #include "attcal/geodesy/local_level.hpp"
+#include "attcal/io/survey.hpp"
 #include "attcal/trial/epoch_observations.hpp"
 #include "support/attitude_matchers.hpp"
 
@@ -160,6 +161,34 @@ TEST(AttitudeRun, UnconvergedEpochIsCountedAsNotConverged) {
   EXPECT_EQ(run.rejected_epochs.count(kNotConverged), 6u);
   EXPECT_EQ(run.rejected_epochs.count(kStatusOk), 0u);
   for (const attitude::EpochAttitude& e : run.epochs) EXPECT_EQ(e.status, kNotConverged);
+}
+
+// [adjustment] max_angle_sd_deg reaches the adjustment: 2 mm noise on 14-21 m baselines predicts
+// sd of about 2e-3 / 14 rad = 29", so a 1" bound rejects every epoch as weak geometry and the
+// default 1 degree none.
+TEST(AttitudeRun, SurveyBoundOnPredictedPrecisionRejectsWeakEpochs) {
+  const std::string antennas = R"(
+[antennas]
+[[antennas.antenna]]
+name = "A1"
+xyz_m = [0, 0, 0]
+positions = "a1.pos"
+[[antennas.antenna]]
+name = "A2"
+xyz_m = [0.2, 14.4, 0]
+positions = "a2.pos"
+[[antennas.antenna]]
+name = "A3"
+xyz_m = [15.1, 0.1, -0.1]
+positions = "a3.pos"
+)";
+  const Track t = make_track(100.0, 8, 0.002, 17);
+  const SolveOptions strict = solve_options(io::parse_survey(antennas + "[adjustment]\nmax_angle_sd_deg = 2.7778e-4\n", "s.toml"));
+  const AttitudeRun weak = solve_attitude(t.logs, table1_geometry(), strict, 0.005);
+  EXPECT_EQ(weak.solved, 0u);
+  EXPECT_EQ(weak.rejected_epochs.count(attitude::to_string(attitude::Rejection::weak_geometry)), 8u);
+  const AttitudeRun normal = solve_attitude(t.logs, table1_geometry(), solve_options(io::parse_survey(antennas, "s.toml")), 0.005);
+  EXPECT_EQ(normal.solved, 8u);
 }
 
 TEST(AttitudeRun, ThreeAntennasStillSolve) {

@@ -2,7 +2,8 @@
 #pragma once
 /// @file
 /// The survey file (TOML), read and validated in one place into a plain struct. design.md is
-/// the contract; docs/survey-file.md the reference. Relative paths are relative to the file and
+/// the contract; docs/survey-file.md the reference, its key tables rendered from the definitions
+/// the parser validates against (survey_schema.hpp). Relative paths are relative to the file and
 /// are resolved here. Unknown keys and wrong types are errors naming the file and line.
 
 #include <Eigen/Core>
@@ -22,6 +23,8 @@ struct SurveyAntenna {
   Eigen::Vector3d xyz_m = Eigen::Vector3d::Zero();
   std::string positions;  ///< resolved path of the antenna's position file (gnss.format != rinex)
   std::size_t line = 0;   ///< line of the antenna's table in the survey file
+
+  bool operator==(const SurveyAntenna&) const = default;
 };
 
 enum class GnssFormat { rtklib_pos, nmea, csv };
@@ -43,6 +46,8 @@ struct GnssSection {
   double sigma_floor_m = 0.001;
   /// UTC date for NMEA files without ZDA.
   std::optional<CalendarTime> date;
+
+  bool operator==(const GnssSection&) const = default;
 };
 
 struct AdjustmentSection {
@@ -51,6 +56,11 @@ struct AdjustmentSection {
   int max_iterations = 10;
   /// Re-solve without an antenna that data snooping rejects (n >= 4).
   bool exclude_outliers = true;
+  /// Largest accepted predicted sd of any angle, degrees: weaker epochs are rejected
+  /// (attitude::GaussHelmertOptions::max_angle_sd_rad).
+  double max_angle_sd_deg = 1.0;
+
+  bool operator==(const AdjustmentSection&) const = default;
 };
 
 enum class SensorLogFormat { nmea, tss1, csv };
@@ -72,6 +82,8 @@ struct SensorSection {
   double heading_offset_deg = 0.0;  ///< added to the sensor's heading
   SensorRoll roll_definition = SensorRoll::euler;
   std::optional<CalendarTime> date;  ///< UTC date for time-of-day sentences without a logger tag
+
+  bool operator==(const SensorSection&) const = default;
 };
 
 /// [plan]: the inputs of `attcal plan` (covariance analysis of a trial before it is run). The
@@ -95,6 +107,8 @@ struct PlanSection {
   double sensor_noise_pitch_arcsec = 0.0;
   double sensor_noise_roll_arcsec = 0.0;
   std::size_t line = 0;  ///< line of the [plan] table in the survey file
+
+  bool operator==(const PlanSection&) const = default;
 };
 
 /// [soundings]: the sounding the sensor's errors are propagated to (calibration/
@@ -102,6 +116,8 @@ struct PlanSection {
 struct SoundingsSection {
   double depth_m = 20.0;         ///< depth below the transducer, metres, (0, 12000]
   double beam_angle_deg = 60.0;  ///< beam angle from the vertical, degrees, [0, 85]
+
+  bool operator==(const SoundingsSection&) const = default;
 };
 
 struct Survey {
@@ -116,6 +132,8 @@ struct Survey {
   std::optional<PlanSection> plan;  ///< [plan], needed by attcal plan only
   SoundingsSection soundings;       ///< [soundings], defaults when absent
   std::size_t last_line = 0;        ///< the file's last line (where a missing section would go)
+
+  bool operator==(const Survey&) const = default;
 };
 
 /// Reads and validates a survey file. Throws InputError "file:line: what" on any problem.

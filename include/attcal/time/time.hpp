@@ -28,6 +28,8 @@ struct CalendarTime {
   int hour = 0;    ///< 0..23
   int minute = 0;  ///< 0..59
   double second = 0.0;  ///< [0, 60)
+
+  bool operator==(const CalendarTime&) const = default;
 };
 
 class Time {
