@@ -16,4 +16,8 @@ attcal_module(gnss
     broadcast_orbit.cpp
     ephemeris_store.cpp
     emission.cpp
+    # single-point positioning
+    signals.cpp
+    atmosphere.cpp
+    spp.cpp
   DEPS attcal::geodesy attcal::time attcal::core Eigen3::Eigen)

@@ -1,4 +1,5 @@
 attcal_test(gnss_test SOURCES rinex_obs_test.cpp rinex_obs_real_test.cpp rinex_nav_test.cpp orbit_reference_test.cpp
+            spp_test.cpp spp_real_test.cpp
             LIBS attcal::gnss)
 
 # RTKLIB as a peer: rnx2rtkp (Debian package rtklib, scripts/install-deps.sh) runs at test time on
@@ -12,6 +13,14 @@ add_test(NAME gnss.rtklib_mosaic_base
                  "-DINPUTS=${gnss_data}/mosaic-x5-1m-static/base.obs|${gnss_data}/mosaic-x5-1m-static/base.nav"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/rtklib/run_rnx2rtkp.cmake)
 set_tests_properties(gnss.rtklib_mosaic_base PROPERTIES FIXTURES_SETUP gnss_rtklib LABELS unit)
+foreach(station 0759 3040)
+  add_test(NAME gnss.rtklib_geonet_${station}
+           COMMAND ${CMAKE_COMMAND} -DRNX2RTKP=${ATTCAL_RNX2RTKP} -DCONF=${CMAKE_CURRENT_SOURCE_DIR}/rtklib/single.conf
+                   -DOUT=${rtklib_out}/geonet_${station}_single.pos
+                   "-DINPUTS=${gnss_data}/geonet-0759-3040-3km/${station}0920.05o|${gnss_data}/geonet-0759-3040-3km/${station}0920.05n"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/rtklib/run_rnx2rtkp.cmake)
+  set_tests_properties(gnss.rtklib_geonet_${station} PROPERTIES FIXTURES_SETUP gnss_rtklib LABELS unit)
+endforeach()
 add_executable(gnss_rtklib_test rtklib_peer_test.cpp)
 target_link_libraries(gnss_rtklib_test PRIVATE attcal_test_support attcal::gnss)
 target_compile_definitions(gnss_rtklib_test PRIVATE ATTCAL_RTKLIB_OUT="${rtklib_out}")

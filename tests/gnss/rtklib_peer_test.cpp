@@ -5,6 +5,7 @@
 // each line are evaluated here with attcal's orbits and compared.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -12,8 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "attcal/core/angle.hpp"
+#include "attcal/geodesy/geodetic.hpp"
 #include "attcal/gnss/ephemeris_store.hpp"
 #include "attcal/gnss/rinex_nav_reader.hpp"
+#include "attcal/gnss/rinex_obs_reader.hpp"
+#include "attcal/gnss/spp.hpp"
+#include "attcal/gnss/time_systems.hpp"
 #include "gnss/rinex_text.hpp"
 
 namespace attcal::gnss {
@@ -146,6 +152,49 @@ TEST(RtklibPeer, SatellitePositionsAndClocksAtEmission) {
     }
   }
   EXPECT_EQ(worst.size(), 5u);  // GPS, GLONASS, Galileo, QZSS, BeiDou
+}
+
+// RTKLIB's single-point solutions of the GEONET files ("week tow lat lon h Q ns ...", GPST):
+// the epochs each program solves (RTKLIB drops those with GDOP > 30, attcal's max_gdop too),
+// and how far apart the positions are.
+TEST(RtklibPeer, GeonetSinglePointEpochs) {
+  for (const char* station : {"0759", "3040"}) {
+    std::ifstream in(rtklib_out(std::string("geonet_") + station + "_single.pos"));
+    std::map<long, Eigen::Vector3d> rtklib;  // by the solution time in ms of week
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '%') continue;
+      int week = 0;
+      double tow = 0, lat = 0, lon = 0, h = 0;
+      if (std::sscanf(line.c_str(), "%d %lf %lf %lf %lf", &week, &tow, &lat, &lon, &h) != 5) continue;
+      rtklib[std::lround(tow * 1000.0)] = geodesy::ecef_from_geodetic({deg_to_rad(lat), deg_to_rad(lon), h});
+    }
+    ASSERT_FALSE(rtklib.empty()) << station;
+    const std::string dir = shared_path("data/gnss-real/geonet-0759-3040-3km/");
+    const NavData nav = read_rinex_nav(dir + station + "0920.05n");
+    const EphemerisStore store(nav);
+    const SinglePointPositioning spp(store);
+    RinexObsReader reader = RinexObsReader::open(dir + station + "0920.05o");
+    ObsEpoch e;
+    std::size_t ours = 0, both = 0;
+    std::vector<double> diff;
+    while (reader.next(e)) {
+      if (!e.has_observations()) continue;
+      const SppSolution s = spp.solve(reader.header(), e, reader.header().approx_position_ecef_m);
+      if (!s.valid) continue;
+      ++ours;
+      const long ms = std::lround(gps_week_seconds(s.time).seconds * 1000.0);
+      const auto it = rtklib.find(ms);
+      if (it == rtklib.end()) continue;
+      ++both;
+      diff.push_back((it->second - s.position_ecef_m).norm());
+    }
+    std::sort(diff.begin(), diff.end());
+    std::printf("%s: RTKLIB %zu epochs, attcal %zu, both %zu; 3D difference median %.2f m, max %.2f m\n", station,
+                rtklib.size(), ours, both, diff[diff.size() / 2], diff.back());
+    EXPECT_EQ(ours, rtklib.size()) << station;
+    EXPECT_EQ(both, rtklib.size()) << station;
+  }
 }
 
 }  // namespace
