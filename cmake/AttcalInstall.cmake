@@ -56,6 +56,9 @@ install(FILES ${PROJECT_BINARY_DIR}/attcal.pc DESTINATION ${CMAKE_INSTALL_LIBDIR
 # Data the executable reads at run time, found relative to it (apps/attcal/data_dir.hpp).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/demo ${PROJECT_SOURCE_DIR}/data/scenarios
   DESTINATION ${CMAKE_INSTALL_DATADIR}/attcal COMPONENT runtime)
+# The chart library, script and style report.html embeds (AttcalReportAssets.cmake).
+install(DIRECTORY ${PROJECT_BINARY_DIR}/apps/share/attcal/report DESTINATION ${CMAKE_INSTALL_DATADIR}/attcal
+  COMPONENT runtime PATTERN .stamp EXCLUDE)
 # The user's documents: the README, the user guide, the survey-file reference, the conventions.
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime

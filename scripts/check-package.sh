@@ -17,6 +17,7 @@ out=$(mktemp -d)
 (cd "$out" && /usr/bin/attcal --version && /usr/bin/attcal demo --out demo-out > report.txt)
 grep -q "Table 3" "$out/report.txt"
 test -s "$out/demo-out/summary.json"
+grep -q "leeoniya/uPlot" "$out/demo-out/report.html"   # the chart library, embedded from /usr/share/attcal/report
 test -f /usr/share/man/man1/attcal-run.1.gz
 zcat /usr/share/man/man1/attcal-run.1.gz | grep -q "strict"
 test -f /usr/share/doc/attcal/survey-file.md

@@ -8,9 +8,16 @@ packages=(
   cmake ninja-build g++ make
   libeigen3-dev libgeographiclib-dev libfmt-dev nlohmann-json3-dev libtomlplusplus-dev libcli11-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev
   pkg-config dpkg-dev file
   rtklib  # rnx2rtkp: the peer solutions the gnss tests compare against
+  chromium
 )
+# Node.js and npm: the report's chart library (npm ci at build time) and the browser test's driver.
+# Debian's packages, unless a node and an npm are already on PATH (another distribution of them).
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -53,9 +53,12 @@ attcal_test(diagnostics_test SOURCES diagnostics/latency_misalignment_test.cpp d
             LIBS attcal::trial attcal::sim)
 attcal_test(plan_test SOURCES plan/predicted_precision_test.cpp plan/plan_monte_carlo_test.cpp plan/precision_table_test.cpp
             plan/bias_resolution_test.cpp plan/plan_rendering_test.cpp LIBS attcal::plan fmt::fmt nlohmann_json::nlohmann_json)
+attcal_test(report_test SOURCES report/display_series_test.cpp report/histogram_test.cpp report/html_report_test.cpp
+            LIBS attcal::trial attcal::sim)
 add_subdirectory(gnss)
 add_subdirectory(cli)
 add_subdirectory(bad_input)
+add_subdirectory(browser)
 
 # The installed tree: CMake package (shared and static), pkg-config, and the installed demo. Not
 # in a sanitizer build: its libraries need the sanitizer runtime, which a consumer does not link.

@@ -15,6 +15,8 @@ add_custom_command(OUTPUT ${data_mirror}/.stamp
   COMMAND ${CMAKE_COMMAND} -E touch ${data_mirror}/.stamp
   DEPENDS ${attcal_data} COMMENT "Data beside the executable")
 add_custom_target(attcal_data ALL DEPENDS ${data_mirror}/.stamp)
+include(AttcalReportAssets)
+add_dependencies(attcal attcal_report_assets)
 
 # Manual pages from the CLI definitions (man_page.hpp), installed gzipped.
 set(man_dir ${PROJECT_BINARY_DIR}/man)

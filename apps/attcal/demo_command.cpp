@@ -7,6 +7,7 @@
 #include <string>
 
 #include "attcal/io/survey.hpp"
+#include "attcal/report/report_assets.hpp"
 #include "attcal/trial/outputs.hpp"
 #include "attcal/trial/trial_run.hpp"
 #include "command.hpp"
@@ -25,10 +26,11 @@ Runner add_demo_command(CLI::App& app) {
   sub->add_option("--out", o->out, "Output folder")->capture_default_str();
   return [o]() {
     const io::Survey survey = io::read_survey((std::filesystem::path(o->data) / "survey.toml").string());
+    const report::ReportAssets assets = report::read_report_assets((data_dir() / "report").lexically_normal().string());
     const trial::TrialRun run = trial::run_trial(survey);
-    trial::write_trial_outputs(run, survey, o->out);
+    trial::write_trial_outputs(run, survey, o->out, assets);
     std::printf("%s", trial::trial_report_markdown(run, survey).c_str());
-    std::printf("Wrote %s/{attitude.csv,comparison.csv,summary.json,report.md}\n", o->out.c_str());
+    std::printf("Wrote %s/{attitude.csv,comparison.csv,summary.json,report.md,report.html}\n", o->out.c_str());
     return kExitOk;
   };
 }

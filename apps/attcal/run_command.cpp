@@ -6,9 +6,11 @@
 #include <string>
 
 #include "attcal/io/survey.hpp"
+#include "attcal/report/report_assets.hpp"
 #include "attcal/trial/outputs.hpp"
 #include "attcal/trial/trial_run.hpp"
 #include "command.hpp"
+#include "data_dir.hpp"
 #include "output_dir.hpp"
 
 namespace attcal::cli {
@@ -24,7 +26,7 @@ Runner add_run_command(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "run", "Field check: GNSS attitude, the sensor aligned and compared; writes attitude.csv, comparison.csv, "
-             "summary.json and report.md.");
+             "summary.json, report.md and report.html.");
   sub->add_option("survey", o->survey, "Survey file (TOML)")->required();
   sub->add_option("--out", o->out, "Output folder (default: the survey's [output] dir, else out/ beside it)");
   sub->add_flag("--strict", o->strict, "Exit with status 3 when an angle's RMSE exceeds the nominal accuracy");
@@ -32,14 +34,15 @@ Runner add_run_command(CLI::App& app) {
   sub->add_flag("--json", o->json, "Print summary.json on standard output instead of the report");
   return [o]() {
     const io::Survey survey = io::read_survey(o->survey);
+    const report::ReportAssets assets = report::read_report_assets((data_dir() / "report").lexically_normal().string());
     const trial::TrialRun run = trial::run_trial(survey);
     const std::string dir = output_dir(survey, o->out);
-    trial::write_trial_outputs(run, survey, dir);
+    trial::write_trial_outputs(run, survey, dir, assets);
     if (o->json) {
       std::printf("%s\n", trial::trial_summary(run).dump(2).c_str());
     } else if (!o->quiet) {
       std::printf("%s", trial::trial_report_markdown(run, survey).c_str());
-      std::printf("Wrote %s/{attitude.csv,comparison.csv,summary.json,report.md}\n", dir.c_str());
+      std::printf("Wrote %s/{attitude.csv,comparison.csv,summary.json,report.md,report.html}\n", dir.c_str());
     }
     const calibration::Comparison& c = run.comparison;
     auto failed = [](const calibration::AngleComparison& a) { return a.difference.n > 0 && !a.pass; };

@@ -5,5 +5,11 @@ attcal_module(report
     comparison_report.cpp
     diagnostics_report.cpp
     motion_report.cpp
-  DEPS attcal::calibration attcal::attitude attcal::time attcal::core nlohmann_json::nlohmann_json
+    display_series.cpp
+    histogram.cpp
+    report_assets.cpp
+    html_writer.cpp
+    html_sections.cpp
+    html_report.cpp
+  DEPS attcal::io attcal::calibration attcal::attitude attcal::time attcal::core nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt)

@@ -4,11 +4,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <unordered_map>
 
+#include "attcal/core/angle.hpp"
 #include "attcal/core/error.hpp"
+#include "attcal/geodesy/geodetic.hpp"
 #include "attcal/report/attitude_csv.hpp"
 #include "attcal/report/comparison_report.hpp"
 #include "attcal/report/diagnostics_report.hpp"
+#include "attcal/report/html_report.hpp"
 #include "attcal/report/motion_report.hpp"
 #include "attcal/trial/accounting.hpp"
 
@@ -72,11 +76,64 @@ std::string trial_report_markdown(const TrialRun& run, const io::Survey& survey)
   return md;
 }
 
-void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const std::string& dir) {
+namespace {
+
+// Antenna 1's position at each compared epoch, from its record of that epoch's time.
+std::vector<report::TrackPoint> antenna1_track(const TrialRun& run) {
+  std::vector<report::TrackPoint> track(run.differences.size());
+  if (run.attitude.positions.empty()) return track;
+  std::unordered_map<std::int64_t, const io::PositionRecord*> by_time;
+  for (const io::PositionRecord& r : run.attitude.positions.front().records) by_time.emplace(r.time.ns(), &r);
+  for (std::size_t i = 0; i < track.size(); ++i) {
+    const auto it = by_time.find(run.differences[i].time.ns());
+    if (it == by_time.end()) continue;
+    const geodesy::Geodetic g = geodesy::geodetic_from_ecef(it->second->ecef_m);
+    track[i] = {rad_to_deg(g.lat_rad), rad_to_deg(g.lon_rad)};
+  }
+  return track;
+}
+
+template <class Items, class TimeOf>
+report::DataSpan data_span(std::string what, std::string file, const Items& items, TimeOf time_of) {
+  report::DataSpan s{std::move(what), std::move(file), items.size(), {}, {}};
+  if (!items.empty()) {
+    s.first = time_of(items.front());
+    s.last = time_of(items.back());
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string trial_report_html(const TrialRun& run, const io::Survey& survey, const report::ReportAssets& assets) {
+  const nlohmann::json summary = trial_summary(run);
+  const std::vector<report::TrackPoint> track = antenna1_track(run);
+  std::vector<report::DataSpan> spans;
+  spans.push_back(data_span("GNSS epochs", "", run.attitude.epochs, [](const auto& e) { return e.time; }));
+  for (std::size_t i = 0; i < run.attitude.positions.size(); ++i) {
+    const io::PositionLog& log = run.attitude.positions[i];
+    spans.push_back(data_span("positions " + (i < survey.antennas.size() ? survey.antennas[i].name : std::to_string(i + 1)),
+                              log.source, log.records, [](const auto& r) { return r.time; }));
+  }
+  spans.push_back(data_span("sensor samples", run.sensor.source, run.sensor.samples, [](const auto& a) { return a.time; }));
+  spans.push_back(data_span("compared epochs", "", run.differences, [](const auto& d) { return d.time; }));
+  return report::report_html({.survey = survey,
+                              .summary = summary,
+                              .comparison = run.comparison,
+                              .gnss = run.attitude.epochs,
+                              .differences = run.differences,
+                              .track = track,
+                              .spans = spans},
+                             assets);
+}
+
+void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const std::string& dir,
+                         const report::ReportAssets& assets) {
   write_output_file(dir, "attitude.csv", report::attitude_csv(run.attitude.epochs));
   write_output_file(dir, "comparison.csv", report::comparison_csv(run.differences));
   write_output_file(dir, "summary.json", trial_summary(run).dump(2) + "\n");
   write_output_file(dir, "report.md", trial_report_markdown(run, survey));
+  write_output_file(dir, "report.html", trial_report_html(run, survey, assets));
 }
 
 }  // namespace attcal::trial

@@ -17,6 +17,7 @@ endfunction()
 
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 foreach(f bin/attcal include/attcal/attitude/gauss_helmert.hpp share/attcal/demo/survey.toml
+          share/attcal/report/uPlot.iife.min.js share/attcal/report/report.js
           share/man/man1/attcal.1.gz share/man/man1/attcal-run.1.gz share/doc/attcal/survey-file.md)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "not installed: ${f}")
@@ -37,4 +38,10 @@ run(${prefix}/bin/attcal --version)
 run(${prefix}/bin/attcal demo --out ${WORK_DIR}/demo-out)
 if(NOT EXISTS ${WORK_DIR}/demo-out/summary.json)
   message(FATAL_ERROR "the installed demo wrote no summary.json")
+endif()
+# report.html embeds the installed chart library.
+file(READ ${WORK_DIR}/demo-out/report.html page)
+string(FIND "${page}" "leeoniya/uPlot" chart_library)
+if(chart_library EQUAL -1)
+  message(FATAL_ERROR "the installed demo's report.html does not embed the chart library")
 endif()

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "attcal/report/report_assets.hpp"
 #include "attcal/trial/attitude_run.hpp"
 #include "attcal/trial/trial_run.hpp"
 
@@ -22,7 +23,12 @@ nlohmann::json trial_summary(const TrialRun& run);
 /// report.md: Tables 2 and 3, the verdict, the accounting.
 std::string trial_report_markdown(const TrialRun& run, const io::Survey& survey);
 
-/// attitude.csv, comparison.csv, summary.json and report.md of a field check.
-void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const std::string& dir);
+/// report.html (report/html_report.hpp): the same numbers as summary.json, with the figures;
+/// `assets` from report::read_report_assets.
+std::string trial_report_html(const TrialRun& run, const io::Survey& survey, const report::ReportAssets& assets);
+
+/// attitude.csv, comparison.csv, summary.json, report.md and report.html of a field check.
+void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const std::string& dir,
+                         const report::ReportAssets& assets);
 
 }  // namespace attcal::trial
