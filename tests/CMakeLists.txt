@@ -40,7 +40,8 @@ attcal_test(io_positions_test SOURCES io/rtklib_pos_test.cpp io/nmea_positions_t
             io/position_real_data_test.cpp io/position_accounting_test.cpp
             LIBS attcal::io GeographicLib::GeographicLib)
 attcal_test(io_sensor_test SOURCES io/sensor_vectors_test.cpp io/sensor_real_test.cpp io/sensor_convention_test.cpp
-            io/sensor_time_test.cpp io/sensor_csv_test.cpp io/sensor_correct_test.cpp LIBS attcal::io)
+            io/sensor_time_test.cpp io/sensor_csv_test.cpp io/sensor_correct_test.cpp io/logger_clock_test.cpp
+            LIBS attcal::io)
 attcal_test(trial_test SOURCES trial/epoch_assembly_test.cpp trial/attitude_run_test.cpp
             LIBS attcal::trial)
 attcal_test(sim_test SOURCES sim/scenario_test.cpp sim/determinism_test.cpp sim/geometry_test.cpp

@@ -24,5 +24,6 @@ attcal_module(io
     sensor_line.cpp
     sensor_log.cpp
     sensor_correct.cpp
+    logger_clock.cpp
   DEPS attcal::core attcal::time attcal::geodesy attcal::attitude Eigen3::Eigen
   PRIVATE_DEPS tomlplusplus::tomlplusplus fmt::fmt)

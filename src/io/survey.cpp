@@ -227,11 +227,11 @@ void read_adjustment(const TableReader& t, Survey& s) {
   a.max_angle_sd_deg = t.checked("max_angle_sd_deg", a.max_angle_sd_deg);
 }
 
-void read_sensor(const TableReader& t, Survey& s) {
-  t.allow();
+// The keys [sensor] and [reference] share (survey_schema.cpp source_keys).
+SensorSection read_source(const TableReader& t, const Survey& s) {
   SensorSection x;
   const auto file = t.string("file");
-  if (!file) throw InputError(s.path, t.line(), "[sensor] needs file = \"...\"");
+  if (!file) throw InputError(s.path, t.line(), t.where() + " needs file = \"...\"");
   x.file = resolve(s.dir, *file);
   x.format = t.choice("format", x.format,
                       {{"nmea", SensorLogFormat::nmea}, {"tss1", SensorLogFormat::tss1}, {"csv", SensorLogFormat::csv}});
@@ -240,6 +240,18 @@ void read_sensor(const TableReader& t, Survey& s) {
                            {{"auto", SensorTimeSource::automatic}, {"sentence", SensorTimeSource::sentence},
                             {"logger", SensorTimeSource::logger}});
   x.latency_s = t.checked("latency_s", x.latency_s);
+  x.flip_heading = t.boolean("flip_heading").value_or(false);
+  x.flip_pitch = t.boolean("flip_pitch").value_or(false);
+  x.flip_roll = t.boolean("flip_roll").value_or(false);
+  x.heading_offset_deg = t.checked("heading_offset_deg", 0.0);
+  x.roll_definition = t.choice("roll_definition", x.roll_definition, {{"euler", SensorRoll::euler}, {"tss", SensorRoll::tss}});
+  if (t.has("date")) x.date = parse_date(t, "date");
+  return x;
+}
+
+void read_sensor(const TableReader& t, Survey& s) {
+  t.allow();
+  SensorSection x = read_source(t, s);
   x.max_gap_s = t.checked("max_gap_s", x.max_gap_s);
   if (const auto nominal = t.table("nominal_arcsec")) {
     nominal->allow();
@@ -247,13 +259,20 @@ void read_sensor(const TableReader& t, Survey& s) {
     x.nominal_pitch_arcsec = nominal->checked("pitch", x.nominal_pitch_arcsec);
     x.nominal_roll_arcsec = nominal->checked("roll", x.nominal_roll_arcsec);
   }
-  x.flip_heading = t.boolean("flip_heading").value_or(false);
-  x.flip_pitch = t.boolean("flip_pitch").value_or(false);
-  x.flip_roll = t.boolean("flip_roll").value_or(false);
-  x.heading_offset_deg = t.checked("heading_offset_deg", 0.0);
-  x.roll_definition = t.choice("roll_definition", x.roll_definition, {{"euler", SensorRoll::euler}, {"tss", SensorRoll::tss}});
-  if (t.has("date")) x.date = parse_date(t, "date");
   s.sensor = std::move(x);
+}
+
+void read_reference(const TableReader& t, Survey& s) {
+  t.allow();
+  ReferenceSection r;
+  r.source = read_source(t, s);
+  if (const toml::array* files = t.array("clock_files")) {
+    for (const toml::node& n : *files) {
+      if (!n.is_string()) throw InputError(s.path, t.line_of("clock_files"), "[reference].clock_files must be file names");
+      r.clock_files.push_back(resolve(s.dir, n.as_string()->get()));
+    }
+  }
+  s.reference = std::move(r);
 }
 
 void read_plan(const TableReader& t, Survey& s) {
@@ -325,9 +344,24 @@ Survey parse_survey(std::string_view text, const std::string& path) {
   top.allow();
   s.last_line = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) +
                 (text.empty() || text.back() == '\n' ? 0 : 1);
-  const auto antennas = top.table("antennas");
-  if (!antennas) throw InputError(path, 0, "no [antennas] section");
-  read_antennas(*antennas, s);
+  if (const auto reference = top.table("reference")) {
+    // The alternative to antennas: the sections that describe them, or use them, do not apply.
+    for (std::string_view section : {"antennas", "gnss", "adjustment", "plan", "soundings"}) {
+      if (const auto other = top.table(section)) {
+        throw InputError(path, other->line(),
+                         "[" + std::string(section) + "] and [reference] cannot both be given: a survey compares the "
+                         "sensor either with GNSS antennas or with a reference");
+      }
+    }
+    read_reference(*reference, s);
+    if (!top.has("sensor")) {
+      throw InputError(path, reference->line(), "[reference] needs a [sensor] section: the sensor it is compared with");
+    }
+  } else {
+    const auto antennas = top.table("antennas");
+    if (!antennas) throw InputError(path, 0, "no [antennas] section (nor a [reference] to compare the sensor with)");
+    read_antennas(*antennas, s);
+  }
   if (const auto gnss = top.table("gnss")) read_gnss(*gnss, s);
   if (const auto adjustment = top.table("adjustment")) read_adjustment(*adjustment, s);
   if (const auto sensor = top.table("sensor")) read_sensor(*sensor, s);

@@ -46,13 +46,37 @@ std::vector<SurveyKey> angle_keys(SurveyRange range, std::string_view default_te
   return keys;
 }
 
+/// The keys [sensor] and [reference] share, in their order in the reference; the two meanings
+/// are those of `file` and `latency_s`.
+std::vector<SurveyKey> source_keys(std::string_view log_meaning, std::string_view latency_meaning) {
+  return {required("file", V::path, log_meaning),
+          word("format", {"nmea", "tss1", "csv"}, "\"nmea\"",
+               "`nmea` ($PASHR, $PSXN, $PRDID, $--HDT, detected per line), `tss1`, `csv`"),
+          word("time_scale", {"utc", "gpst"}, "\"utc\"", "scale of the log's stamps: `utc` or `gpst`"),
+          word("time_source", {"auto", "sentence", "logger"}, "\"auto\"",
+               "`auto` (the sentence's own time where it has one, else the logger tag), `sentence`, `logger`"),
+          number("latency_s", closed(-10.0, 10.0), "0", latency_meaning),
+          flag("flip_heading", "false", "the log's heading sign is the opposite of the marine convention"),
+          flag("flip_pitch", "false", "the log's pitch sign is the opposite of the marine convention"),
+          flag("flip_roll", "false", "the log's roll sign is the opposite of the marine convention"),
+          number("heading_offset_deg", closed(-360.0, 360.0), "0", "added to the log's heading, degrees"),
+          word("roll_definition", {"euler", "tss"}, "\"euler\"",
+               "`euler` (Tate-Bryant) or `tss` (roll to the horizontal plane, converted)"),
+          optional("date", V::date, "UTC date for time-of-day sentences on lines without a logger tag")};
+}
+
 std::vector<SurveySection> make_schema() {
   std::vector<SurveySection> s;
   s.push_back({"",
-               {required("antennas", V::table, "the antennas and their surveyed body-frame coordinates"),
+               {optional("antennas", V::table,
+                         "the antennas and their surveyed body-frame coordinates (required unless the survey has "
+                         "[reference])"),
                 optional("gnss", V::table, "the antennas' position files"),
                 optional("adjustment", V::table, "the Gauss-Helmert adjustment and its tests"),
                 optional("sensor", V::table, "the attitude sensor's log (required by `attcal run` and `attcal correct`)"),
+                optional("reference", V::table,
+                         "another attitude source the sensor is compared with, instead of [antennas] (then [gnss], "
+                         "[adjustment], [plan] and [soundings] are errors)"),
                 optional("output", V::table, "where the outputs go"),
                 optional("plan", V::table, "the inputs of `attcal plan` (required by it)"),
                 optional("soundings", V::table, "the sounding the sensor's errors are propagated to")}});
@@ -97,29 +121,26 @@ std::vector<SurveySection> make_schema() {
                        "an epoch whose predicted sd of any angle exceeds it is rejected as weak geometry "
                        "(collinear antennas, baselines shorter than their noise), degrees")}});
 
-  s.push_back({"sensor",
-               {required("file", V::path, "the sensor's log"),
-                word("format", {"nmea", "tss1", "csv"}, "\"nmea\"",
-                     "`nmea` ($PASHR, $PSXN, $PRDID, $--HDT, detected per line), `tss1`, `csv`"),
-                word("time_scale", {"utc", "gpst"}, "\"utc\"", "scale of the sensor's stamps: `utc` or `gpst`"),
-                word("time_source", {"auto", "sentence", "logger"}, "\"auto\"",
-                     "`auto` (the sentence's own time where it has one, else the logger tag), `sentence`, `logger`"),
-                number("latency_s", closed(-10.0, 10.0), "0", "known latency, subtracted from the sensor's stamps, seconds"),
-                number("max_gap_s", open_low(0.0, 60.0), "0.2",
-                       "no interpolation across larger gaps between sensor samples, seconds"),
-                angles("nominal_arcsec", "{ heading = 360, pitch = 180, roll = 180 }",
-                       "the manufacturer's accuracy, arc seconds, for the verdict (RMSE <= nominal)"),
-                flag("flip_heading", "false", "the sensor's heading sign is the opposite of the marine convention"),
-                flag("flip_pitch", "false", "the sensor's pitch sign is the opposite of the marine convention"),
-                flag("flip_roll", "false", "the sensor's roll sign is the opposite of the marine convention"),
-                number("heading_offset_deg", closed(-360.0, 360.0), "0", "added to the sensor's heading, degrees"),
-                word("roll_definition", {"euler", "tss"}, "\"euler\"",
-                     "`euler` (Tate-Bryant) or `tss` (roll to the horizontal plane, converted)"),
-                optional("date", V::date, "UTC date for time-of-day sentences on lines without a logger tag")}});
+  s.push_back({"sensor", source_keys("the sensor's log", "known latency, subtracted from the sensor's stamps, seconds")});
+  {
+    std::vector<SurveyKey>& keys = s.back().keys;
+    keys.insert(keys.begin() + 5,
+                {number("max_gap_s", open_low(0.0, 60.0), "0.2",
+                        "no interpolation across larger gaps between sensor samples, seconds"),
+                 angles("nominal_arcsec", "{ heading = 360, pitch = 180, roll = 180 }",
+                        "the manufacturer's accuracy, arc seconds, for the verdict (RMSE <= nominal)")});
+  }
   s.push_back({"sensor.nominal_arcsec", angle_keys(open_low(0.0, 1e6), "", "the manufacturer's accuracy, arc seconds")});
   s.back().keys[0].default_text = "360";
   s.back().keys[1].default_text = "180";
   s.back().keys[2].default_text = "180";
+
+  s.push_back({"reference", source_keys("the reference's log: its samples are the epochs at which the sensor is "
+                                         "interpolated and compared",
+                                         "known latency, subtracted from the reference's stamps, seconds")});
+  s.back().keys.push_back({"clock_files", V::paths, false, "", "logger-tagged NMEA files whose `$--ZDA` and `$--RMC` "
+                           "times check the logger's clock (the sensor's and the reference's own files are checked "
+                           "always)", std::nullopt, {}});
 
   s.push_back({"output",
                {optional("dir", V::path,
@@ -183,6 +204,7 @@ std::string type_text(const SurveyKey& k, const SurveySection& section) {
       return "table";
     }
     case V::tables: return "array of tables";
+    case V::paths: return "array of strings (paths)";
   }
   return "";
 }

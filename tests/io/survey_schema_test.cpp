@@ -27,7 +27,8 @@ using Lines = std::map<std::string, std::vector<std::string>>;
 
 /// A survey with everything required and the given extra lines, each section written only when
 /// it is required or has lines. Returns the text and, through `line_of`, the line of each extra
-/// line (1-based), for the error messages.
+/// line (1-based), for the error messages. With lines (or an empty list) for "reference", the
+/// survey compares the sensor with a reference: [sensor], [reference] and [output] only.
 std::string survey_text(const Lines& extra, std::map<std::string, std::size_t>* line_of = nullptr) {
   std::ostringstream t;
   std::size_t line = 0;
@@ -43,6 +44,26 @@ std::string survey_text(const Lines& extra, std::map<std::string, std::size_t>* 
       if (line_of) (*line_of)[section + ":" + l] = line;
     }
   };
+  auto put_sensor = [&] {
+    put("[sensor]");
+    put("file = \"mru.log\"");
+    put_extra("sensor");
+    if (extra.count("sensor.nominal_arcsec")) {
+      put("[sensor.nominal_arcsec]");
+      put_extra("sensor.nominal_arcsec");
+    }
+  };
+  if (extra.count("reference")) {
+    put_sensor();
+    put("[reference]");
+    put("file = \"ins.log\"");
+    put_extra("reference");
+    if (extra.count("output")) {
+      put("[output]");
+      put_extra("output");
+    }
+    return t.str();
+  }
   put("[antennas]");
   put_extra("antennas");
   const char* antennas[3][2] = {{"A1", "[0, 0, 0]"}, {"A2", "[0.2, 14.4, 0]"}, {"A3", "[15.1, 0.1, -0.1]"}};
@@ -58,13 +79,7 @@ std::string survey_text(const Lines& extra, std::map<std::string, std::size_t>* 
     put("[" + section + "]");
     put_extra(section);
   }
-  put("[sensor]");
-  put("file = \"mru.log\"");
-  put_extra("sensor");
-  if (extra.count("sensor.nominal_arcsec")) {
-    put("[sensor.nominal_arcsec]");
-    put_extra("sensor.nominal_arcsec");
-  }
+  put_sensor();
   put("[plan]");
   put("gnss_sigma_enu_m = [0.005, 0.005, 0.01]");
   put_extra("plan");
@@ -97,8 +112,10 @@ std::string number_literal(double v) {
 }
 
 TEST(SurveySchema, DocumentedDefaultsAreTheParsersDefaults) {
+  // [reference] in a survey of its own (it excludes [antennas], [gnss], [adjustment], [plan]).
   const Survey bare = parse_survey(survey_text({}), "s.toml");
-  Lines defaults;
+  const Survey bare_reference = parse_survey(survey_text({{"reference", {}}}), "s.toml");
+  Lines defaults, reference_defaults{{"reference", {}}};
   int written = 0;
   for (const SurveySection& s : survey_schema()) {
     if (!generic(s)) continue;
@@ -106,13 +123,17 @@ TEST(SurveySchema, DocumentedDefaultsAreTheParsersDefaults) {
       if (k.required || k.default_text.empty()) continue;
       // A sub-table's keys are written in their own section, its inline form is checked below.
       if (k.value == SurveyValue::table) continue;
-      defaults[std::string(s.name)].push_back(std::string(k.name) + " = " + std::string(k.default_text));
+      Lines& into = s.name == "reference" ? reference_defaults : defaults;
+      into[std::string(s.name)].push_back(std::string(k.name) + " = " + std::string(k.default_text));
       ++written;
     }
   }
-  EXPECT_GT(written, 30);
+  EXPECT_GT(written, 40);
+  EXPECT_EQ(reference_defaults["reference"].size(), 9u);
   const Survey with = parse_survey(survey_text(defaults), "s.toml");
   EXPECT_TRUE(without_lines(with) == without_lines(bare)) << survey_text(defaults);
+  const Survey with_reference = parse_survey(survey_text(reference_defaults), "s.toml");
+  EXPECT_TRUE(without_lines(with_reference) == without_lines(bare_reference)) << survey_text(reference_defaults);
 
   // The inline forms the parent keys document.
   Lines inline_tables;
@@ -236,8 +257,10 @@ TEST(SurveySchema, RequiredKeysAreRequired) {
       if (!k.required) continue;
       ++required;
       std::string text;
-      if (s.name.empty()) {
-        text = complete.substr(complete.find("[sensor]"));  // no [antennas]
+      if (s.name == "reference") {
+        text = survey_text({{"reference", {}}});
+        ASSERT_EQ(k.name, "file");
+        text.erase(text.find("file = \"ins.log\"\n"), 17);
       } else if (s.name == "antennas" && k.name == "antenna") {
         text = "[antennas]\nsigma_m = 0.01\n";
       } else {
@@ -257,7 +280,9 @@ TEST(SurveySchema, RequiredKeysAreRequired) {
       EXPECT_THROW(parse_survey(text, "s.toml"), InputError) << s.title() << " " << k.name;
     }
   }
-  EXPECT_EQ(required, 7);  // antennas, antenna, its name, xyz_m and positions, sensor file, plan sigmas
+  // antenna, its name, xyz_m and positions, sensor file, reference file, plan sigmas; [antennas]
+  // itself is required unless there is a [reference] (Survey.AntennasOrReference).
+  EXPECT_EQ(required, 7);
 }
 
 TEST(SurveySchema, ReferenceDocumentShowsTheDefinitions) {

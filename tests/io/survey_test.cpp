@@ -146,6 +146,58 @@ positions = "a"
   expect_error(two, "s.toml:4: xyz_m must have three numbers");
 }
 
+// [reference] (docs/survey-file.md): the sensor against another attitude source, instead of
+// the antennas.
+constexpr const char* kReferenceSurvey = R"([sensor]
+file = "gyro.log"
+max_gap_s = 0.5
+
+[reference]
+file = "logs/ins.log"
+time_source = "logger"
+latency_s = -0.1
+flip_roll = true
+heading_offset_deg = 0.5
+date = "2014-08-01"
+clock_files = ["logs/gps.log", "/abs/zda.log"]
+)";
+
+TEST(Survey, ReferenceReadsEveryKey) {
+  const Survey s = parse_survey(kReferenceSurvey, "trial/survey.toml");
+  EXPECT_TRUE(s.antennas.empty());
+  ASSERT_TRUE(s.sensor && s.reference);
+  EXPECT_EQ(s.sensor->file, "trial/gyro.log");
+  const SensorSection& r = s.reference->source;
+  EXPECT_EQ(r.file, "trial/logs/ins.log");
+  EXPECT_EQ(r.time_source, SensorTimeSource::logger);
+  EXPECT_DOUBLE_EQ(r.latency_s, -0.1);
+  EXPECT_TRUE(r.flip_roll);
+  EXPECT_FALSE(r.flip_pitch);
+  EXPECT_DOUBLE_EQ(r.heading_offset_deg, 0.5);
+  ASSERT_TRUE(r.date);
+  EXPECT_EQ(r.date->month, 8);
+  EXPECT_EQ(s.reference->clock_files, (std::vector<std::string>{"trial/logs/gps.log", "/abs/zda.log"}));
+}
+
+TEST(Survey, AntennasOrReference) {
+  expect_error("[sensor]\nfile = \"a\"\n", "s.toml: no [antennas] section (nor a [reference] to compare the sensor with)");
+  const std::string reference = kReferenceSurvey;
+  expect_error(std::string(kPaperSurvey) + reference.substr(reference.find("[reference]")),
+               "s.toml:2: [antennas] and [reference] cannot both be given");
+  for (const char* section : {"gnss", "adjustment", "soundings", "plan"}) {
+    expect_error(reference + "[" + section + "]\n", "s.toml:13: [" + std::string(section) + "] and [reference] cannot both be given");
+  }
+  expect_error(reference.substr(reference.find("[reference]")), "s.toml:1: [reference] needs a [sensor] section");
+  expect_error(reference + "max_gap_s = 1\n", "s.toml:13: unknown key 'max_gap_s' in [reference]");
+  auto replaced = [&](std::string_view from, std::string_view to) {
+    const std::size_t at = reference.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? reference : reference.substr(0, at) + std::string(to) + reference.substr(at + from.size());
+  };
+  expect_error(replaced("file = \"logs/ins.log\"", "format = \"nmea\""), "s.toml:5: [reference] needs file = ");
+  expect_error(replaced("\"/abs/zda.log\"", "3"), "s.toml:12: [reference].clock_files must be file names");
+}
+
 // [plan] (docs/survey-file.md): the inputs of attcal plan.
 TEST(Survey, PlanSectionIsOptionalWithDocumentedDefaults) {
   EXPECT_FALSE(parse_survey(kPaperSurvey, "s.toml").plan.has_value());

@@ -86,6 +86,20 @@ struct SensorSection {
   bool operator==(const SensorSection&) const = default;
 };
 
+/// [reference]: another attitude source (an INS, a second gyrocompass) the sensor is compared
+/// with instead of GNSS antennas (trial/reference_run.hpp). `source` holds the keys [reference]
+/// shares with [sensor]; its max_gap_s and nominal accuracies are not keys of [reference] and
+/// keep their defaults, unused: the sensor is interpolated at the reference's samples across
+/// gaps up to [sensor] max_gap_s, and the verdict is against [sensor]'s nominal accuracy.
+struct ReferenceSection {
+  SensorSection source;
+  /// Logger-tagged NMEA files (resolved paths) whose $--ZDA and $--RMC times check the logger's
+  /// clock (io/logger_clock.hpp); the sensor's and the reference's own files are checked always.
+  std::vector<std::string> clock_files;
+
+  bool operator==(const ReferenceSection&) const = default;
+};
+
 /// [plan]: the inputs of `attcal plan` (covariance analysis of a trial before it is run). The
 /// defaults are documented in docs/survey-file.md.
 struct PlanSection {
@@ -124,10 +138,13 @@ struct Survey {
   std::string path;  ///< the survey file as given
   std::string dir;   ///< its folder, for relative paths
   double sigma_m = 0.005;  ///< survey precision of each BF coordinate (1 sigma), metres
-  std::vector<SurveyAntenna> antennas;  ///< antenna 1 first: the BF origin
+  std::vector<SurveyAntenna> antennas;  ///< antenna 1 first: the BF origin; none with [reference]
   GnssSection gnss;
   AdjustmentSection adjustment;
   std::optional<SensorSection> sensor;
+  /// [reference], the alternative to [antennas]: a survey has one or the other. With it the
+  /// survey has [sensor] and no [gnss], [adjustment], [plan] or [soundings].
+  std::optional<ReferenceSection> reference;
   std::string output_dir;  ///< resolved; empty when the file has none
   std::optional<PlanSection> plan;  ///< [plan], needed by attcal plan only
   SoundingsSection soundings;       ///< [soundings], defaults when absent

@@ -23,6 +23,7 @@ enum class SurveyValue {
   date,     ///< "YYYY-MM-DD"
   word,     ///< one of SurveyKey::words
   xyz,      ///< [x, y, z], three numbers
+  paths,    ///< an array of files, each relative to the survey file
   table,    ///< an inline or sub-table: the section named `<section>.<key>`
   tables,   ///< an array of tables [[section.key]]: the section named `<section>.<key>`
 };
