@@ -237,7 +237,9 @@
       });
       return null;
     };
-    const degrees = (u, vals) => vals.map((v) => v.toFixed(4) + '\u00b0');
+    // As many decimals as the tick spacing needs.
+    const degrees = (u, vals, axisIdx, space, incr) =>
+      vals.map((v) => v.toFixed(Math.max(0, Math.min(7, Math.ceil(-Math.log10(incr) - 1e-9)))) + '\u00b0');
     const plot = new uPlot({
       mode: 2, width, height,
       legend: { show: false },
@@ -246,7 +248,8 @@
         x: { time: false, range: () => [lonC - spanLon / 2, lonC + spanLon / 2] },
         y: { range: () => [latC - spanLat / 2, latC + spanLat / 2] },
       },
-      axes: [axis('longitude', { values: degrees, size: 36, labelSize: 18 }), axis('latitude', { values: degrees, size: 78 })],
+      axes: [axis('longitude', { values: degrees, size: 36, labelSize: 18, space: 80 }),
+        axis('latitude', { values: degrees, size: 78, space: 40 })],
       series: [{}, { label: 'antenna 1', stroke: colour.gnss, paths: drawPoints, points: { show: false } }],
       hooks: { drawClear: [() => { drawn = 0; }] },
     }, [null, [lon, lat]], el);

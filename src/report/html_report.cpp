@@ -334,8 +334,8 @@ std::string figure_sections(const HtmlReportInput& in) {
                  chart("attitude-pitch", "Pitch, degrees (bow up)"), chart("attitude-roll", "Roll, degrees (starboard down)"));
   fmt::format_to(o,
                  "<section id=\"differences\"><h2>Differences over time</h2>\n<p>Sensor &minus; GNSS in arc seconds. "
-                 "The shaded band is the mean difference &plusmn;1&sigma; of the GNSS attitude at each epoch: "
-                 "scatter inside it is what the GNSS reference alone would show.</p>\n{}{}{}</section>\n",
+                 "The shaded band is the mean difference &plusmn;1&sigma; of the GNSS attitude at each epoch: with a "
+                 "perfect sensor about 68 % of the differences would fall inside it.</p>\n{}{}{}</section>\n",
                  chart("difference-heading", "Heading difference"), chart("difference-pitch", "Pitch difference"),
                  chart("difference-roll", "Roll difference"));
   fmt::format_to(o,
@@ -399,9 +399,10 @@ std::string report_html(const HtmlReportInput& in, const ReportAssets& assets) {
   fmt::format_to(o,
                  "</main>\n<footer><div class=\"inner\">Written by {} with uPlot (MIT licence) embedded; the "
                  "numbers of every table are those of summary.json. Times GPST.</div></footer>\n"
-                 "<script type=\"application/json\" id=\"attcal-data\">{}</script>\n<script>\n{}\n</script>\n"
-                 "<script>\n{}\n</script>\n</body>\n</html>\n",
-                 escape(version_line()), embeddable(page_data(in)), assets.chart_script, assets.page_script);
+                 "<script type=\"application/json\" id=\"attcal-data\">{}</script>\n<!-- uPlot, embedded under its "
+                 "licence:\n{}-->\n<script>\n{}\n</script>\n<script>\n{}\n</script>\n</body>\n</html>\n",
+                 escape(version_line()), embeddable(page_data(in)), assets.chart_licence, assets.chart_script,
+                 assets.page_script);
   return fmt::to_string(out);
 }
 

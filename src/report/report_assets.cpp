@@ -12,18 +12,19 @@
 namespace attcal::report {
 namespace {
 
-bool contains_tag_end(std::string_view text, std::string_view tag) {
+// Case-insensitive search (HTML tag names are); `what` in lower case.
+bool contains(std::string_view text, std::string_view what) {
   auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
-  const std::string closing = "</" + std::string(tag);
-  return std::search(text.begin(), text.end(), closing.begin(), closing.end(),
+  return std::search(text.begin(), text.end(), what.begin(), what.end(),
                      [&](char a, char b) { return lower(a) == b; }) != text.end();
 }
 
-std::string read_asset(const std::string& folder, const char* name, std::string_view tag) {
+// The text of folder/name; `end` is what would end its element in the page early.
+std::string read_asset(const std::string& folder, const char* name, std::string_view end) {
   const std::string path = (std::filesystem::path(folder) / name).string();
   std::string text = io::read_text_file(path);
-  if (contains_tag_end(text, tag)) {
-    throw InputError(path, 0, "holds \"</" + std::string(tag) + "\" and cannot be embedded in report.html");
+  if (contains(text, end)) {
+    throw InputError(path, 0, "holds \"" + std::string(end) + "\" and cannot be embedded in report.html");
   }
   return text;
 }
@@ -31,10 +32,11 @@ std::string read_asset(const std::string& folder, const char* name, std::string_
 }  // namespace
 
 ReportAssets read_report_assets(const std::string& folder) {
-  return {.chart_script = read_asset(folder, "uPlot.iife.min.js", "script"),
-          .chart_style = read_asset(folder, "uPlot.min.css", "style"),
-          .page_script = read_asset(folder, "report.js", "script"),
-          .page_style = read_asset(folder, "report.css", "style")};
+  return {.chart_script = read_asset(folder, "uPlot.iife.min.js", "</script"),
+          .chart_style = read_asset(folder, "uPlot.min.css", "</style"),
+          .chart_licence = read_asset(folder, "uPlot.LICENSE", "--"),
+          .page_script = read_asset(folder, "report.js", "</script"),
+          .page_style = read_asset(folder, "report.css", "</style")};
 }
 
 }  // namespace attcal::report

@@ -43,6 +43,7 @@ class HtmlReport : public ::testing::Test {
     fs::create_directories(assets_dir_);
     write(assets_dir_ / "uPlot.iife.min.js", "var uPlot = {};");
     write(assets_dir_ / "uPlot.min.css", ".u-legend {}");
+    write(assets_dir_ / "uPlot.LICENSE", "The MIT License (MIT)\n");
     write(assets_dir_ / "report.js", "window.reportScript = true;");
     write(assets_dir_ / "report.css", "body {}");
     sim::Scenario s;
@@ -67,6 +68,7 @@ TEST_F(HtmlReport, OnePageWhoseDataIsTheSummary) {
   EXPECT_GT(occurrences(page, "trial &lt;/script&gt;&lt;b&gt;&amp;"), 0u);
   EXPECT_EQ(occurrences(page, "var uPlot = {};"), 1u);
   EXPECT_EQ(occurrences(page, "window.reportScript = true;"), 1u);
+  EXPECT_EQ(occurrences(page, "The MIT License (MIT)"), 1u);
   // Nothing loads from elsewhere.
   EXPECT_EQ(occurrences(page, "src=\""), 0u);
   EXPECT_EQ(occurrences(page, "http://") + occurrences(page, "https://"), 0u);
@@ -113,6 +115,14 @@ TEST_F(HtmlReport, AssetsThatCannotBeEmbeddedAreRefused) {
     FAIL() << "accepted a script that ends its element";
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), (assets_dir_ / "report.js").string());
+  }
+  write(assets_dir_ / "report.js", "window.reportScript = true;");
+  write(assets_dir_ / "uPlot.LICENSE", "a comment ends at -->");
+  try {
+    report::read_report_assets(assets_dir_.string());
+    FAIL() << "accepted a licence that ends its comment";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), (assets_dir_ / "uPlot.LICENSE").string());
   }
   fs::remove(assets_dir_ / "uPlot.min.css");
   try {

@@ -14,13 +14,14 @@ namespace attcal::report {
 struct ReportAssets {
   std::string chart_script;  ///< uPlot.iife.min.js
   std::string chart_style;   ///< uPlot.min.css
+  std::string chart_licence; ///< uPlot.LICENSE, carried in the page beside the library
   std::string page_script;   ///< report.js
   std::string page_style;    ///< report.css
 };
 
-/// Reads the four files from `folder`. Throws InputError naming the file when one cannot be
+/// Reads the five files from `folder`. Throws InputError naming the file when one cannot be
 /// read, or when its text would end the element it is embedded in early (a script holding
-/// "</script", a style holding "</style").
+/// "</script", a style holding "</style", the licence, carried in a comment, holding "--").
 ReportAssets read_report_assets(const std::string& folder);
 
 }  // namespace attcal::report
