@@ -1,5 +1,6 @@
 add_executable(attcal main.cpp attitude_command.cpp run_command.cpp correct_command.cpp simulate_command.cpp demo_command.cpp)
 target_sources(attcal PRIVATE data_dir.cpp man_page.cpp)
+target_sources(attcal PRIVATE progress.cpp)
 target_sources(attcal PRIVATE plan_command.cpp)
 target_link_libraries(attcal PRIVATE attcal::plan)
 target_link_libraries(attcal PRIVATE attcal::trial attcal::sim attcal::io CLI11::CLI11 attcal_build_flags)

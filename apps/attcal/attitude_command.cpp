@@ -9,8 +9,10 @@
 #include "attcal/io/survey.hpp"
 #include "attcal/trial/attitude_run.hpp"
 #include "attcal/trial/outputs.hpp"
+#include "attcal/trial/trial_stream.hpp"
 #include "command.hpp"
 #include "output_dir.hpp"
+#include "progress.hpp"
 
 namespace attcal::cli {
 
@@ -28,9 +30,12 @@ Runner add_attitude_command(CLI::App& app) {
   sub->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   return [o]() {
     const io::Survey survey = io::read_survey(o->survey);
-    const trial::AttitudeRun run = trial::run_attitude(survey);
+    auto progress = std::make_unique<Progress>(o->quiet);
+    const trial::AttitudeRun run = trial::stream_attitude(survey, progress->stream_options());
     const std::string dir = output_dir(survey, o->out);
+    progress->stage("writing the outputs");
     trial::write_attitude_outputs(run, dir);
+    progress.reset();
     if (!o->quiet) {
       std::printf("%zu GNSS epochs, %zu solved, %zu rejected; wrote %s/attitude.csv and summary.json\n",
                   run.epochs.size(), run.solved, run.rejected_epochs.total(), dir.c_str());

@@ -10,8 +10,10 @@
 #include "attcal/report/report_assets.hpp"
 #include "attcal/trial/outputs.hpp"
 #include "attcal/trial/trial_run.hpp"
+#include "attcal/trial/trial_stream.hpp"
 #include "command.hpp"
 #include "data_dir.hpp"
+#include "progress.hpp"
 
 namespace attcal::cli {
 
@@ -27,8 +29,11 @@ Runner add_demo_command(CLI::App& app) {
   return [o]() {
     const io::Survey survey = io::read_survey((std::filesystem::path(o->data) / "survey.toml").string());
     const report::ReportAssets assets = report::read_report_assets((data_dir() / "report").lexically_normal().string());
-    const trial::TrialRun run = trial::run_trial(survey);
+    auto progress = std::make_unique<Progress>(false);
+    const trial::TrialRun run = trial::stream_trial(survey, progress->stream_options());
+    progress->stage("writing the outputs");
     trial::write_trial_outputs(run, survey, o->out, assets);
+    progress.reset();
     std::printf("%s", trial::trial_report_markdown(run, survey).c_str());
     std::printf("Wrote %s/{attitude.csv,comparison.csv,summary.json,report.md,report.html}\n", o->out.c_str());
     return kExitOk;

@@ -9,9 +9,11 @@
 #include "attcal/report/report_assets.hpp"
 #include "attcal/trial/outputs.hpp"
 #include "attcal/trial/trial_run.hpp"
+#include "attcal/trial/trial_stream.hpp"
 #include "command.hpp"
 #include "data_dir.hpp"
 #include "output_dir.hpp"
+#include "progress.hpp"
 
 namespace attcal::cli {
 
@@ -35,9 +37,12 @@ Runner add_run_command(CLI::App& app) {
   return [o]() {
     const io::Survey survey = io::read_survey(o->survey);
     const report::ReportAssets assets = report::read_report_assets((data_dir() / "report").lexically_normal().string());
-    const trial::TrialRun run = trial::run_trial(survey);
+    auto progress = std::make_unique<Progress>(o->quiet);
+    const trial::TrialRun run = trial::stream_trial(survey, progress->stream_options());
     const std::string dir = output_dir(survey, o->out);
+    progress->stage("writing the outputs");
     trial::write_trial_outputs(run, survey, dir, assets);
+    progress.reset();
     if (o->json) {
       std::printf("%s\n", trial::trial_summary(run).dump(2).c_str());
     } else if (!o->quiet) {

@@ -8,23 +8,37 @@
 namespace attcal::calibration {
 namespace {
 
-// Systematic standard deviation of angle a's mean difference: sigma |Jbar_a|, Jbar_a the mean of
-// the rows over the epochs where that difference is present; NaN where any is unknown.
+// Systematic standard deviation of angle a's mean difference (SensitivityMean::systematic_sd).
 double systematic_sd(const SurveyPropagation& survey, const AlignedSeries& aligned, int a) {
-  Eigen::RowVectorXd sum;
-  std::size_t n = 0;
+  if (survey.mean) return survey.mean->systematic_sd(a, survey.sigma_m);
+  SensitivityMean mean;
+  const Eigen::MatrixXd unknown;
   for (std::size_t k = 0; k < aligned.difference.size(); ++k) {
-    if (std::isnan(aligned.difference[k][a])) continue;
-    if (k >= survey.sensitivity.size() || survey.sensitivity[k].size() == 0) return AngleUncertainty::kNaN;
-    if (n == 0) sum = Eigen::RowVectorXd::Zero(survey.sensitivity[k].cols());
-    sum += survey.sensitivity[k].row(a);
-    ++n;
+    mean.add(k < survey.sensitivity.size() ? survey.sensitivity[k] : unknown, aligned.difference[k]);
   }
-  if (n == 0) return AngleUncertainty::kNaN;
-  return survey.sigma_m * (sum / static_cast<double>(n)).norm();
+  return mean.systematic_sd(a, survey.sigma_m);
 }
 
 }  // namespace
+
+void SensitivityMean::add(const Eigen::MatrixXd& j, const Eigen::Vector3d& difference) {
+  for (int a = 0; a < 3; ++a) {
+    if (std::isnan(difference[a]) || unknown_[a]) continue;
+    if (j.size() == 0) {
+      unknown_[a] = true;
+      continue;
+    }
+    if (n_[a] == 0) sum_[a] = Eigen::RowVectorXd::Zero(j.cols());
+    sum_[a] += j.row(a);
+    ++n_[a];
+  }
+}
+
+// sigma |Jbar_a|, Jbar_a the mean of the rows over the epochs where that difference is present.
+double SensitivityMean::systematic_sd(int a, double sigma_m) const {
+  if (unknown_[a] || n_[a] == 0) return AngleUncertainty::kNaN;
+  return sigma_m * (sum_[a] / static_cast<double>(n_[a])).norm();
+}
 
 SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::span<const attitude::AttitudeSample> sensor,
                                   const AlignOptions& configured, const SurveyPropagation* survey) {

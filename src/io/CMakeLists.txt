@@ -12,6 +12,7 @@ attcal_module(io
     rtklib_pos.cpp
     nmea_positions.cpp
     position_csv.cpp
+    position_stream.cpp
     # attitude-sensor log readers
     sensor_convention.cpp
     logger_tag.cpp

@@ -16,6 +16,7 @@
 #include "attcal/io/text_file.hpp"
 #include "attcal/time/leap_seconds.hpp"
 #include "line_fields.hpp"
+#include "position_line_reader.hpp"
 #include "position_log_builder.hpp"
 
 namespace attcal::io {
@@ -81,17 +82,19 @@ bool optional_number(std::string_view field, std::optional<double>& out) {
   return out.has_value();
 }
 
-class NmeaPositionReader {
+// Fixes are dated from ZDA sentences anywhere in the file, so they are held until its end.
+class NmeaPositionReader final : public detail::PositionLineReader {
  public:
   NmeaPositionReader(const std::string& source, const PositionReadOptions& options) : out_(source, options) {}
 
-  PositionLog read(std::string_view text) {
-    LineCursor lines(text);
-    std::string_view line;
-    while (lines.next(line)) {
-      if (detail::is_blank_line(line)) continue;
-      sentence_line(detail::LineFields::trim(line), lines.number());
-    }
+  void line(std::string_view line, std::size_t number) override {
+    if (detail::is_blank_line(line)) return;
+    sentence_line(detail::LineFields::trim(line), number);
+  }
+
+  void take_records(std::vector<PositionRecord>& out) override { out_.take_records(out); }
+
+  PositionLog end() override {
     const std::vector<std::int64_t> days = date_fixes();
     out_.reserve(fixes_.size());
     for (std::size_t i = 0; i < fixes_.size(); ++i) emit(fixes_[i], days[i]);
@@ -257,11 +260,24 @@ class NmeaPositionReader {
 }  // namespace
 
 PositionLog parse_nmea_positions(std::string_view text, const std::string& source, const PositionReadOptions& options) {
-  return NmeaPositionReader(source, options).read(text);
+  NmeaPositionReader reader(source, options);
+  LineCursor lines(text);
+  std::string_view line;
+  while (lines.next(line)) reader.line(line, lines.number());
+  return reader.end();
 }
 
 PositionLog read_nmea_positions(const std::string& path, const PositionReadOptions& options) {
   return parse_nmea_positions(read_text_file(path), path, options);
 }
+
+namespace detail {
+
+std::unique_ptr<PositionLineReader> make_nmea_positions_reader(const std::string& source,
+                                                               const PositionReadOptions& options) {
+  return std::make_unique<NmeaPositionReader>(source, options);
+}
+
+}  // namespace detail
 
 }  // namespace attcal::io

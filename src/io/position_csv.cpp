@@ -11,6 +11,7 @@
 #include "attcal/io/text_file.hpp"
 #include "attcal/time/leap_seconds.hpp"
 #include "line_fields.hpp"
+#include "position_line_reader.hpp"
 #include "position_log_builder.hpp"
 
 namespace attcal::io {
@@ -107,24 +108,25 @@ std::optional<PositionQuality> parse_quality(std::string_view text) {
   return std::nullopt;
 }
 
-class CsvReader {
+class CsvReader final : public detail::PositionLineReader {
  public:
   CsvReader(const std::string& source, const PositionReadOptions& options) : out_(source, options) {}
 
-  PositionLog read(std::string_view text) {
-    if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // a UTF-8 byte-order mark
-    LineCursor lines(text);
-    std::string_view line;
-    while (lines.next(line)) {
-      const std::string_view trimmed = detail::LineFields::trim(line);
-      if (trimmed.empty() || trimmed == "\r" || trimmed.front() == '#') continue;
-      fields_.split_commas(trimmed);
-      if (!layout_) {
-        layout_ = parse_header(fields_, out_.source(), lines.number(), out_.options());
-      } else {
-        data_line(lines.number());
-      }
+  void line(std::string_view line, std::size_t number) override {
+    if (number == 1 && line.starts_with("\xEF\xBB\xBF")) line.remove_prefix(3);  // a UTF-8 byte-order mark
+    const std::string_view trimmed = detail::LineFields::trim(line);
+    if (trimmed.empty() || trimmed == "\r" || trimmed.front() == '#') return;
+    fields_.split_commas(trimmed);
+    if (!layout_) {
+      layout_ = parse_header(fields_, out_.source(), number, out_.options());
+    } else {
+      data_line(number);
     }
+  }
+
+  void take_records(std::vector<PositionRecord>& out) override { out_.take_records(out); }
+
+  PositionLog end() override {
     if (!layout_) throw InputError(out_.source(), 0, "no header line naming the columns");
     return out_.finish();
   }
@@ -199,11 +201,24 @@ class CsvReader {
 }  // namespace
 
 PositionLog parse_position_csv(std::string_view text, const std::string& source, const PositionReadOptions& options) {
-  return CsvReader(source, options).read(text);
+  CsvReader reader(source, options);
+  LineCursor lines(text);
+  std::string_view line;
+  while (lines.next(line)) reader.line(line, lines.number());
+  return reader.end();
 }
 
 PositionLog read_position_csv(const std::string& path, const PositionReadOptions& options) {
   return parse_position_csv(read_text_file(path), path, options);
 }
+
+namespace detail {
+
+std::unique_ptr<PositionLineReader> make_position_csv_reader(const std::string& source,
+                                                             const PositionReadOptions& options) {
+  return std::make_unique<CsvReader>(source, options);
+}
+
+}  // namespace detail
 
 }  // namespace attcal::io

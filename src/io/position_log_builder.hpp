@@ -7,9 +7,11 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <iterator>
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "attcal/io/position_record.hpp"
 #include "attcal/time/time.hpp"
@@ -52,6 +54,13 @@ class PositionLogBuilder {
 
   const std::string& source() const { return log_.source; }
   const PositionReadOptions& options() const { return options_; }
+
+  /// Moves the records built so far to the end of `out` (a reader that hands its records out
+  /// as it goes); the log keeps counting them in data_lines.
+  void take_records(std::vector<PositionRecord>& out) {
+    out.insert(out.end(), std::make_move_iterator(log_.records.begin()), std::make_move_iterator(log_.records.end()));
+    log_.records.clear();
+  }
 
   /// The log, moved out; the builder is spent.
   PositionLog finish() { return std::move(log_); }

@@ -12,6 +12,7 @@
 #include "attcal/time/leap_seconds.hpp"
 #include "line_fields.hpp"
 #include "position_covariance.hpp"
+#include "position_line_reader.hpp"
 #include "position_log_builder.hpp"
 #include "rtklib_pos_header.hpp"
 
@@ -106,39 +107,40 @@ EnuOrigin make_origin(const Eigen::Vector3d& ecef_m) {
   return {ecef_m, geodesy::enu_from_ecef(g.lat_rad, g.lon_rad).transpose()};
 }
 
-class RtklibPosReader {
+class RtklibPosReader final : public detail::PositionLineReader {
  public:
   RtklibPosReader(const std::string& source, const PositionReadOptions& options) : out_(source, options) {
     if (options.enu_origin_ecef_m) given_origin_ = make_origin(*options.enu_origin_ecef_m);
   }
 
-  PositionLog read(std::string_view text) {
-    out_.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
-    LineCursor lines(text);
-    std::string_view line;
-    while (lines.next(line)) {
-      const std::size_t first = line.find_first_not_of(" \t\r");
-      if (first == std::string_view::npos) continue;
-      if (line[first] == '%') {
-        header_line(line.substr(first + 1), lines.number());
-      } else if (!layout_) {
-        if (first_unlabelled_ == 0) first_unlabelled_ = lines.number();
-        out_.reject("data before the column-label line", lines.number());
-      } else {
-        data_line(line, lines.number());
-      }
+  void reserve(std::size_t records) { out_.reserve(records); }
+
+  void line(std::string_view line, std::size_t number) override {
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string_view::npos) return;
+    any_text_ = true;
+    if (line[first] == '%') {
+      header_line(line.substr(first + 1), number);
+    } else if (!layout_) {
+      if (first_unlabelled_ == 0) first_unlabelled_ = number;
+      out_.reject("data before the column-label line", number);
+    } else {
+      data_line(line, number);
     }
+  }
+
+  PositionLog end() override {
     if (!layout_) {
       // Named at the first line that needed the labels; a file of blank lines has none.
-      if (first_unlabelled_ == 0 && text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
-        throw InputError(out_.source(), 0, "empty file: no header and no positions");
-      }
+      if (first_unlabelled_ == 0 && !any_text_) throw InputError(out_.source(), 0, "empty file: no header and no positions");
       throw InputError(out_.source(), first_unlabelled_,
                        "no column-label header line ('%  GPST ...', '%  UTC ...' or '%  JST ...') before the data: "
                        "the layout and time system of the data cannot be told");
     }
     return out_.finish();
   }
+
+  void take_records(std::vector<PositionRecord>& out) override { out_.take_records(out); }
 
  private:
   void header_line(std::string_view text, std::size_t number) {
@@ -235,17 +237,32 @@ class RtklibPosReader {
   std::optional<EnuOrigin> given_origin_;
   std::optional<EnuOrigin> file_origin_;
   bool geodetic_heights_ = false;
+  bool any_text_ = false;  // a line that is not blank
   LineFields fields_;
 };
 
 }  // namespace
 
 PositionLog parse_rtklib_pos(std::string_view text, const std::string& source, const PositionReadOptions& options) {
-  return RtklibPosReader(source, options).read(text);
+  RtklibPosReader reader(source, options);
+  reader.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
+  LineCursor lines(text);
+  std::string_view line;
+  while (lines.next(line)) reader.line(line, lines.number());
+  return reader.end();
 }
 
 PositionLog read_rtklib_pos(const std::string& path, const PositionReadOptions& options) {
   return parse_rtklib_pos(read_text_file(path), path, options);
 }
+
+namespace detail {
+
+std::unique_ptr<PositionLineReader> make_rtklib_pos_reader(const std::string& source,
+                                                           const PositionReadOptions& options) {
+  return std::make_unique<RtklibPosReader>(source, options);
+}
+
+}  // namespace detail
 
 }  // namespace attcal::io

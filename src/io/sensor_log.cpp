@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "attcal/core/angle.hpp"
 #include "attcal/core/error.hpp"
@@ -127,67 +128,128 @@ struct QualityState {
   }
 };
 
-}  // namespace
+// A sensor log fed line by line: the whole-text parser and SensorStream share it.
+class SensorLogParser {
+ public:
+  SensorLogParser(const std::string& source, const SensorReadOptions& options)
+      : log_(new_log(source, options)), options_(options), decoder_(options, log_.source), clock_(options, log_.source) {}
+  SensorLogParser(const SensorLogParser&) = delete;  // the decoder holds a reference to log_.source
+  SensorLogParser& operator=(const SensorLogParser&) = delete;
 
-SensorLog parse_sensor_log(std::string_view text, const std::string& source, const SensorReadOptions& options) {
-  SensorLog log;
-  log.source = source;
-  log.format = options.format;
-  detail::SensorLineDecoder decoder(options, source);
-  SampleClock clock(options, source);
-  QualityState quality;
-  LineCursor cursor(text);
-  std::string_view line;
-  TaggedLine tagged;
-  SensorRecord r;
-  while (cursor.next(line)) {
-    ++log.lines_read;
-    const std::size_t n = cursor.number();
-    decoder.decode(line, n, tagged, r);
-    if (!r.reject.empty()) {
-      log.rejected.add(r.reject, n);
-      continue;
+  void line(std::string_view line, std::size_t n) {
+    ++log_.lines_read;
+    decoder_.decode(line, n, tagged_, r_);
+    if (!r_.reject.empty()) {
+      log_.rejected.add(r_.reject, n);
+      return;
     }
-    if (r.kind == RecordKind::layout) {
-      ++log.lines_used;
-      continue;
+    if (r_.kind == RecordKind::layout) {
+      ++log_.lines_used;
+      return;
     }
-    if (r.kind == RecordKind::quality) {
-      quality.replace(r, n, log);
-      continue;
+    if (r_.kind == RecordKind::quality) {
+      quality_.replace(r_, n, log_);
+      return;
     }
     attitude::AttitudeSample s;
-    if (const std::string_view why = clock.resolve(r, tagged, s.time); !why.empty()) {
-      log.rejected.add(why, n);
-      continue;
+    if (const std::string_view why = clock_.resolve(r_, tagged_, s.time); !why.empty()) {
+      log_.rejected.add(why, n);
+      return;
     }
-    AttitudeAngles reading{deg_to_rad(r.heading_deg), deg_to_rad(r.pitch_deg), deg_to_rad(r.roll_deg)};
-    const bool voided = r.takes_quality && quality.void_angles(reading);
-    const AttitudeAngles marine = apply_sensor_convention(reading, options.convention);
+    AttitudeAngles reading{deg_to_rad(r_.heading_deg), deg_to_rad(r_.pitch_deg), deg_to_rad(r_.roll_deg)};
+    const bool voided = r_.takes_quality && quality_.void_angles(reading);
+    const AttitudeAngles marine = apply_sensor_convention(reading, options_.convention);
     if (!std::isnan(reading.roll_rad) && std::isnan(marine.roll_rad)) {
-      log.rejected.add("TSS roll not convertible", n);
-      continue;
+      log_.rejected.add("TSS roll not convertible", n);
+      return;
     }
     if (std::isnan(marine.heading_rad) && std::isnan(marine.pitch_rad) && std::isnan(marine.roll_rad)) {
-      log.rejected.add("voided by quality", n);
-      continue;
+      log_.rejected.add("voided by quality", n);
+      return;
     }
     s.heading_rad = marine.heading_rad;
     s.pitch_rad = marine.pitch_rad;
     s.roll_rad = marine.roll_rad;
     s.line = n;
-    log.samples.push_back(s);
-    ++log.lines_used;
-    if (!r.checksum_present) ++log.unchecked;
-    if (voided) ++log.angles_voided;
-    if (r.takes_quality) quality.use(log);
+    log_.samples.push_back(s);
+    ++log_.lines_used;
+    if (!r_.checksum_present) ++log_.unchecked;
+    if (voided) ++log_.angles_voided;
+    if (r_.takes_quality) quality_.use(log_);
   }
-  quality.finish(log);
-  return log;
+
+  std::vector<attitude::AttitudeSample>& samples() { return log_.samples; }
+
+  // After the last line: the log, moved out.
+  SensorLog end() {
+    quality_.finish(log_);
+    return std::move(log_);
+  }
+
+ private:
+  static SensorLog new_log(const std::string& source, const SensorReadOptions& options) {
+    SensorLog log;
+    log.source = source;
+    log.format = options.format;
+    return log;
+  }
+
+  SensorLog log_;
+  SensorReadOptions options_;
+  detail::SensorLineDecoder decoder_;
+  SampleClock clock_;
+  QualityState quality_;
+  TaggedLine tagged_;
+  SensorRecord r_;
+};
+
+}  // namespace
+
+SensorLog parse_sensor_log(std::string_view text, const std::string& source, const SensorReadOptions& options) {
+  SensorLogParser parser(source, options);
+  LineCursor cursor(text);
+  std::string_view line;
+  while (cursor.next(line)) parser.line(line, cursor.number());
+  return parser.end();
 }
 
 SensorLog read_sensor_log(const std::string& path, const SensorReadOptions& options) {
   return parse_sensor_log(read_text_file(path), path, options);
+}
+
+struct SensorStream::Impl {
+  Impl(const std::string& path, const SensorReadOptions& options) : lines(path), parser(path, options) {}
+
+  FileLines lines;  // opened first: "cannot open" before any complaint about the options
+  SensorLogParser parser;
+  std::optional<SensorLog> log;  // once the file has ended
+};
+
+SensorStream::SensorStream(const std::string& path, const SensorReadOptions& options)
+    : impl_(std::make_unique<Impl>(path, options)) {}
+
+SensorStream::~SensorStream() = default;
+SensorStream::SensorStream(SensorStream&&) noexcept = default;
+SensorStream& SensorStream::operator=(SensorStream&&) noexcept = default;
+
+bool SensorStream::read(std::vector<attitude::AttitudeSample>& out, std::size_t lines) {
+  if (impl_->log) return false;
+  std::string_view line;
+  std::size_t i = 0;
+  for (; i < lines && impl_->lines.next(line); ++i) impl_->parser.line(line, impl_->lines.number());
+  std::vector<attitude::AttitudeSample>& samples = impl_->parser.samples();
+  out.insert(out.end(), samples.begin(), samples.end());
+  samples.clear();
+  if (i < lines) impl_->log = impl_->parser.end();
+  return true;
+}
+
+std::uint64_t SensorStream::bytes_consumed() const { return impl_->lines.bytes_consumed(); }
+
+SensorLog SensorStream::finish() {
+  std::vector<attitude::AttitudeSample> rest;
+  while (read(rest)) rest.clear();
+  return std::move(*impl_->log);
 }
 
 }  // namespace attcal::io

@@ -7,4 +7,6 @@ attcal_module(trial
     accounting.cpp
     outputs.cpp
     trial_run.cpp
+    trial_stream.cpp
+    vessel_speed.cpp
   DEPS attcal::io attcal::report attcal::calibration attcal::attitude attcal::geodesy attcal::time attcal::core)

@@ -23,7 +23,8 @@ std::vector<report::InputAccount> position_accounts(const AttitudeRun& run) {
     a.lines = log.data_lines;
     a.rejected = log.rejected;
     a.rejected.merge(run.duplicate_records[i]);
-    a.used = log.records.size() - run.duplicate_records[i].total();
+    // Records read (data_lines == records + rejected, also where the records were not kept).
+    a.used = log.data_lines - log.rejected.total() - run.duplicate_records[i].total();
     a.variances_floored = log.variances_floored;
     out.push_back(std::move(a));
   }

@@ -6,11 +6,11 @@
 #include "attcal/io/position_csv.hpp"
 #include "attcal/io/rtklib_pos.hpp"
 #include "attcal/trial/epoch_assembly.hpp"
+#include "trial_steps.hpp"
 
 namespace attcal::trial {
-namespace {
 
-io::PositionLog read_positions(const std::string& path, const io::GnssSection& gnss) {
+io::PositionReadOptions position_read_options(const io::GnssSection& gnss) {
   io::PositionReadOptions options;
   options.sigma_floor_m = gnss.sigma_floor_m;
   if (gnss.date) {
@@ -19,6 +19,13 @@ io::PositionLog read_positions(const std::string& path, const io::GnssSection& g
     options.month = gnss.date->month;
     options.day = gnss.date->day;
   }
+  return options;
+}
+
+namespace {
+
+io::PositionLog read_positions(const std::string& path, const io::GnssSection& gnss) {
+  const io::PositionReadOptions options = position_read_options(gnss);
   switch (gnss.format) {
     case io::GnssFormat::rtklib_pos: return io::read_rtklib_pos(path, options);
     case io::GnssFormat::nmea: return io::read_nmea_positions(path, options);
@@ -28,6 +35,22 @@ io::PositionLog read_positions(const std::string& path, const io::GnssSection& g
 }
 
 }  // namespace
+
+namespace detail {
+
+void add_epoch(AttitudeRun& run, attitude::EpochAttitude e) {
+  const std::size_t number = run.epochs.size() + 1;
+  if (e.solved) {
+    ++run.solved;
+    if (!e.global_test_passed) ++run.global_test_failed;
+    if (!e.excluded_antenna.empty()) run.excluded_antennas.add(e.excluded_antenna, number);
+  } else {
+    run.rejected_epochs.add(e.status, number);
+  }
+  run.epochs.push_back(std::move(e));
+}
+
+}  // namespace detail
 
 SolveOptions solve_options(const io::Survey& survey) {
   SolveOptions o;
@@ -59,17 +82,7 @@ AttitudeRun solve_attitude(std::vector<io::PositionLog> positions, const Antenna
   AssembledEpochs assembled = assemble_epochs(run.positions, max_time_offset_s);
   run.duplicate_records = std::move(assembled.duplicates);
   run.epochs.reserve(assembled.epochs.size());
-  for (std::size_t i = 0; i < assembled.epochs.size(); ++i) {
-    attitude::EpochAttitude e = solve_epoch(assembled.epochs[i], geometry, options);
-    if (e.solved) {
-      ++run.solved;
-      if (!e.global_test_passed) ++run.global_test_failed;
-      if (!e.excluded_antenna.empty()) run.excluded_antennas.add(e.excluded_antenna, i + 1);
-    } else {
-      run.rejected_epochs.add(e.status, i + 1);
-    }
-    run.epochs.push_back(std::move(e));
-  }
+  for (const GnssEpoch& epoch : assembled.epochs) detail::add_epoch(run, solve_epoch(epoch, geometry, options));
   return run;
 }
 

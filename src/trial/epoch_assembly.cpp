@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "epoch_grouping.hpp"
+
 namespace attcal::trial {
 
 AssembledEpochs assemble_epochs(std::span<const io::PositionLog> logs, double max_time_offset_s) {
@@ -23,23 +25,19 @@ AssembledEpochs assemble_epochs(std::span<const io::PositionLog> logs, double ma
   std::stable_sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) { return x.ns < y.ns; });
 
   AssembledEpochs out;
-  out.duplicates.resize(logs.size());
-  const auto window_ns = static_cast<std::int64_t>(std::llround(max_time_offset_s * 1e9));
-  for (std::size_t i = 0; i < entries.size();) {
-    GnssEpoch epoch;
+  detail::EpochGrouping<const io::PositionRecord*> grouping(logs.size(), max_time_offset_s);
+  const auto close = [&](std::int64_t open_ns, const std::vector<const io::PositionRecord*>& slots,
+                         const std::vector<bool>& filled) {
+    GnssEpoch& epoch = out.epochs.emplace_back();
     epoch.antenna.assign(logs.size(), nullptr);
-    const std::int64_t open_ns = entries[i].ns;
-    for (; i < entries.size() && entries[i].ns - open_ns <= window_ns; ++i) {
-      const Entry& e = entries[i];
-      if (epoch.antenna[e.antenna] != nullptr) {
-        out.duplicates[e.antenna].add("duplicate epoch", e.record->line);
-      } else {
-        epoch.antenna[e.antenna] = e.record;
-      }
+    for (std::size_t a = 0; a < logs.size(); ++a) {
+      if (filled[a]) epoch.antenna[a] = slots[a];
     }
     epoch.time = epoch.antenna[0] != nullptr ? epoch.antenna[0]->time : Time(open_ns, TimeScale::gpst);
-    out.epochs.push_back(std::move(epoch));
-  }
+  };
+  for (const Entry& e : entries) grouping.add(e.antenna, e.ns, e.record->line, e.record, close);
+  grouping.finish(close);
+  out.duplicates = std::move(grouping.duplicates());
   return out;
 }
 

@@ -3,14 +3,14 @@
 
 #include "attcal/core/angle.hpp"
 #include "attcal/core/error.hpp"
-#include "attcal/geodesy/geodetic.hpp"
 #include "attcal/time/leap_seconds.hpp"
 #include "attcal/trial/accounting.hpp"
 #include "attcal/trial/epoch_assembly.hpp"
 #include "attcal/trial/epoch_observations.hpp"
+#include "trial_steps.hpp"
 
-#include <algorithm>
 #include <cmath>
+#include <future>
 
 namespace attcal::trial {
 
@@ -41,103 +41,53 @@ io::SensorReadOptions sensor_read_options(const io::SensorSection& s) {
   return o;
 }
 
-std::vector<Eigen::MatrixXd> survey_sensitivities(const AttitudeRun& run, const SurveyErrorModel& model) {
-  std::vector<Eigen::MatrixXd> out;
-  const AssembledEpochs assembled = assemble_epochs(run.positions, model.max_time_offset_s);
-  const bool rebuildable = assembled.epochs.size() == run.epochs.size();
-  const std::size_t antennas = run.geometry.bf_m.size();
-  const auto columns = static_cast<Eigen::Index>(3 * (antennas - 1));
-  for (std::size_t i = 0; i < run.epochs.size(); ++i) {
-    const attitude::EpochAttitude& e = run.epochs[i];
-    if (!e.solved) continue;
-    out.emplace_back();
-    if (!rebuildable) continue;
-    // The antennas solve_epoch used: those at min_quality, less the one data snooping removed.
-    const GnssEpoch& g = assembled.epochs[i];
-    std::vector<std::size_t> use;
-    for (std::size_t a = 0; a < g.antenna.size(); ++a) {
-      const io::PositionRecord* r = g.antenna[a];
-      if (r == nullptr || static_cast<int>(r->quality) > static_cast<int>(model.solve.min_quality)) continue;
-      if (!e.excluded_antenna.empty() && run.geometry.names[a] == e.excluded_antenna) continue;
-      use.push_back(a);
-    }
-    if (use.size() != static_cast<std::size_t>(e.antennas) || use.empty() || use.front() != 0) continue;
-    std::vector<const io::PositionRecord*> records;
-    std::vector<Eigen::Vector3d> bf;
-    for (std::size_t a : use) {
-      records.push_back(g.antenna[a]);
-      bf.push_back(run.geometry.bf_m[a]);
-    }
-    const attitude::EpochObservations obs =
-        epoch_observations(records, bf, run.geometry.survey_sigma_m, model.solve.covariance);
-    const Eigen::MatrixXd j = calibration::survey_sensitivity(obs, attitude::to_paper(e.attitude));
-    Eigen::MatrixXd full = Eigen::MatrixXd::Zero(3, columns);
-    for (std::size_t p = 1; p < use.size(); ++p) {
-      full.middleCols(static_cast<Eigen::Index>(3 * (use[p] - 1)), 3) = j.middleCols(static_cast<Eigen::Index>(3 * (p - 1)), 3);
-    }
-    out.back() = std::move(full);
+namespace detail {
+
+Eigen::MatrixXd epoch_survey_sensitivity(const GnssEpoch& g, const attitude::EpochAttitude& e,
+                                         const AntennaGeometry& geometry, const SolveOptions& solve) {
+  // The antennas solve_epoch used: those at min_quality, less the one data snooping removed.
+  std::vector<std::size_t> use;
+  for (std::size_t a = 0; a < g.antenna.size(); ++a) {
+    const io::PositionRecord* r = g.antenna[a];
+    if (r == nullptr || static_cast<int>(r->quality) > static_cast<int>(solve.min_quality)) continue;
+    if (!e.excluded_antenna.empty() && geometry.names[a] == e.excluded_antenna) continue;
+    use.push_back(a);
   }
-  return out;
+  if (use.size() != static_cast<std::size_t>(e.antennas) || use.empty() || use.front() != 0) return {};
+  std::vector<const io::PositionRecord*> records;
+  std::vector<Eigen::Vector3d> bf;
+  for (std::size_t a : use) {
+    records.push_back(g.antenna[a]);
+    bf.push_back(geometry.bf_m[a]);
+  }
+  const attitude::EpochObservations obs = epoch_observations(records, bf, geometry.survey_sigma_m, solve.covariance);
+  const Eigen::MatrixXd j = calibration::survey_sensitivity(obs, attitude::to_paper(e.attitude));
+  Eigen::MatrixXd full = Eigen::MatrixXd::Zero(3, static_cast<Eigen::Index>(3 * (geometry.bf_m.size() - 1)));
+  for (std::size_t p = 1; p < use.size(); ++p) {
+    full.middleCols(static_cast<Eigen::Index>(3 * (use[p] - 1)), 3) = j.middleCols(static_cast<Eigen::Index>(3 * (p - 1)), 3);
+  }
+  return full;
 }
 
-std::vector<std::optional<double>> vessel_speed_mps(const io::PositionLog& antenna1, std::span<const Time> epochs,
-                                                    double max_time_offset_s, io::PositionQuality min_quality) {
-  std::vector<std::optional<double>> out(epochs.size());
-  // Antenna 1's usable records in time order.
-  std::vector<const io::PositionRecord*> r;
-  for (const io::PositionRecord& p : antenna1.records) {
-    if (static_cast<int>(p.quality) <= static_cast<int>(min_quality)) r.push_back(&p);
-  }
-  std::stable_sort(r.begin(), r.end(), [](const io::PositionRecord* a, const io::PositionRecord* b) {
-    return seconds_between(a->time, b->time) < 0.0;
-  });
-  if (r.size() < 3) return out;
-  std::vector<double> spacing;
-  for (std::size_t k = 1; k < r.size(); ++k) spacing.push_back(seconds_between(r[k]->time, r[k - 1]->time));
-  std::nth_element(spacing.begin(), spacing.begin() + static_cast<std::ptrdiff_t>(spacing.size() / 2), spacing.end());
-  const double max_step = 1.5 * spacing[spacing.size() / 2];
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < epochs.size(); ++i) {
-    while (k + 1 < r.size() && seconds_between(r[k + 1]->time, epochs[i]) <= 0.0) ++k;
-    // The nearer of r[k] (at or before the epoch) and r[k + 1].
-    std::size_t c = k;
-    if (k + 1 < r.size() && std::abs(seconds_between(r[k + 1]->time, epochs[i])) < std::abs(seconds_between(r[k]->time, epochs[i]))) {
-      c = k + 1;
-    }
-    if (std::abs(seconds_between(r[c]->time, epochs[i])) > max_time_offset_s || c == 0 || c + 1 >= r.size()) continue;
-    const double dt = seconds_between(r[c + 1]->time, r[c - 1]->time);
-    if (!(seconds_between(r[c]->time, r[c - 1]->time) > 0.0) || seconds_between(r[c]->time, r[c - 1]->time) > max_step ||
-        !(seconds_between(r[c + 1]->time, r[c]->time) > 0.0) || seconds_between(r[c + 1]->time, r[c]->time) > max_step) {
-      continue;
-    }
-    const geodesy::Geodetic g = geodesy::geodetic_from_ecef(r[c]->ecef_m);
-    const Eigen::Vector3d v_enu = geodesy::enu_from_ecef(g.lat_rad, g.lon_rad) * (r[c + 1]->ecef_m - r[c - 1]->ecef_m) / dt;
-    out[i] = v_enu.head<2>().norm();
-  }
-  return out;
+calibration::AlignOptions align_options(const io::SensorSection& options) {
+  calibration::AlignOptions a;
+  a.max_gap_s = options.max_gap_s;
+  a.latency_s = options.latency_s;
+  return a;
 }
 
-TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::SensorSection& options,
-                        const std::optional<SurveyErrorModel>& survey_error, const io::SoundingsSection& soundings) {
-  TrialRun run;
-  run.attitude = std::move(attitude);
-  run.sensor = std::move(sensor);
-
-  // The sensor on GPS time, like the GNSS epochs.
-  std::vector<attitude::AttitudeSample> samples = run.sensor.samples;
-  for (attitude::AttitudeSample& s : samples) s.time = to_gpst(s.time);
-  std::vector<Time> solved_times;
+void complete_comparison(TrialRun& run, std::span<const attitude::AttitudeSample> samples,
+                         const calibration::Alignment& alignment, const calibration::SurveyPropagation* propagation,
+                         std::span<const std::optional<double>> speed, const io::SensorSection& options,
+                         const io::SoundingsSection& soundings) {
   std::vector<const attitude::EpochAttitude*> solved;
+  calibration::GnssSeries series;
   for (const attitude::EpochAttitude& e : run.attitude.epochs) {
     if (!e.solved) continue;
-    solved_times.push_back(e.time);
     solved.push_back(&e);
+    series.time.push_back(e.time);
+    series.attitude.push_back(e.attitude);
   }
-  calibration::AlignOptions align_options;
-  align_options.max_gap_s = options.max_gap_s;
-  align_options.latency_s = options.latency_s;
-  const calibration::Alignment alignment = calibration::align(solved_times, samples, align_options);
-
   calibration::ComparisonAccumulator acc({arcsec_to_rad(options.nominal_heading_arcsec),
                                           arcsec_to_rad(options.nominal_pitch_arcsec),
                                           arcsec_to_rad(options.nominal_roll_arcsec)});
@@ -160,30 +110,63 @@ TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::Se
   run.sensor_lines.rejected.merge(alignment.samples_skipped);
   run.sensor_lines.unchecked = run.sensor.unchecked;
 
-  calibration::GnssSeries series;
-  series.time = solved_times;
-  for (const attitude::EpochAttitude* e : solved) series.attitude.push_back(e->attitude);
+  // The bins and the diagnostics are independent: the bins on a second thread.
+  std::future<calibration::ErrorBins> bins = std::async(std::launch::async, [&] {
+    return calibration::bin_errors(run.differences, series, speed, {},
+                                   speed.empty() ? std::string()
+                                                 : "antenna 1 positions (" + run.attitude.positions.front().source +
+                                                       "), central differences, horizontal in ENU");
+  });
+  run.diagnostics = calibration::diagnose_sensor(series, samples, align_options(options), propagation);
+  run.bins = bins.get();
+  calibration::SoundingGeometry geometry;
+  geometry.depth_m = soundings.depth_m;
+  geometry.beam_angle_rad = deg_to_rad(soundings.beam_angle_deg);
+  run.soundings = calibration::assess_soundings(geometry, run.comparison, run.diagnostics.uncertainty);
+}
+
+}  // namespace detail
+
+std::vector<Eigen::MatrixXd> survey_sensitivities(const AttitudeRun& run, const SurveyErrorModel& model) {
+  std::vector<Eigen::MatrixXd> out;
+  const AssembledEpochs assembled = assemble_epochs(run.positions, model.max_time_offset_s);
+  const bool rebuildable = assembled.epochs.size() == run.epochs.size();
+  for (std::size_t i = 0; i < run.epochs.size(); ++i) {
+    const attitude::EpochAttitude& e = run.epochs[i];
+    if (!e.solved) continue;
+    out.push_back(rebuildable ? detail::epoch_survey_sensitivity(assembled.epochs[i], e, run.geometry, model.solve)
+                              : Eigen::MatrixXd());
+  }
+  return out;
+}
+
+TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::SensorSection& options,
+                        const std::optional<SurveyErrorModel>& survey_error, const io::SoundingsSection& soundings) {
+  TrialRun run;
+  run.attitude = std::move(attitude);
+  run.sensor = std::move(sensor);
+
+  // The sensor on GPS time, like the GNSS epochs.
+  std::vector<attitude::AttitudeSample> samples = run.sensor.samples;
+  for (attitude::AttitudeSample& s : samples) s.time = to_gpst(s.time);
+  std::vector<Time> solved_times;
+  for (const attitude::EpochAttitude& e : run.attitude.epochs) {
+    if (e.solved) solved_times.push_back(e.time);
+  }
+  const calibration::Alignment alignment = calibration::align(solved_times, samples, detail::align_options(options));
+
   std::optional<calibration::SurveyPropagation> propagation;
   if (survey_error) {
     propagation = calibration::SurveyPropagation{survey_sensitivities(run.attitude, *survey_error),
-                                                 run.attitude.geometry.survey_sigma_m};
+                                                 run.attitude.geometry.survey_sigma_m, std::nullopt};
   }
-  run.diagnostics = calibration::diagnose_sensor(series, samples, align_options, propagation ? &*propagation : nullptr);
-
   const io::PositionQuality speed_quality = survey_error ? survey_error->solve.min_quality : io::PositionQuality::floating;
   const std::vector<std::optional<double>> speed =
       run.attitude.positions.empty()
           ? std::vector<std::optional<double>>()
           : vessel_speed_mps(run.attitude.positions.front(), solved_times,
                              survey_error ? survey_error->max_time_offset_s : 0.005, speed_quality);
-  run.bins = calibration::bin_errors(run.differences, series, speed, {},
-                                     speed.empty() ? std::string()
-                                                   : "antenna 1 positions (" + run.attitude.positions.front().source +
-                                                         "), central differences, horizontal in ENU");
-  calibration::SoundingGeometry geometry;
-  geometry.depth_m = soundings.depth_m;
-  geometry.beam_angle_rad = deg_to_rad(soundings.beam_angle_deg);
-  run.soundings = calibration::assess_soundings(geometry, run.comparison, run.diagnostics.uncertainty);
+  detail::complete_comparison(run, samples, alignment, propagation ? &*propagation : nullptr, speed, options, soundings);
   return run;
 }
 

@@ -119,6 +119,13 @@ class SensorAligner {
   /// Epochs registered and still waiting for a later sensor sample.
   std::size_t pending() const { return pending_.size(); }
 
+  /// Epochs are settled in the order added: every epoch with an index below this one has its
+  /// final result in at() (a later sample changes nothing for it).
+  std::size_t settled() const { return pending_.empty() ? result_.at_epoch.size() : pending_.front().index; }
+  /// The result of a settled epoch (nullopt where not aligned; the reason is in finish()'s
+  /// epochs_unaligned).
+  const std::optional<AlignedSample>& at(std::size_t index) const { return result_.at_epoch[index]; }
+
   /// Ends the sensor stream: epochs still waiting lie after the last sample and are counted
   /// under kOutsideSensorSpan. Returns the alignment and leaves the aligner empty.
   Alignment finish();

@@ -10,6 +10,8 @@
 ///     differences at the configured latency, exactly the ones comparison.hpp averages.
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -22,6 +24,24 @@
 
 namespace attcal::calibration {
 
+/// The mean sensitivity of each angle's compared epochs, Jbar_a = mean over the epochs where
+/// angle a's difference is present of row a of J_k, formed epoch by epoch (in series order) so
+/// that a caller streaming the series need not keep every J_k.
+class SensitivityMean {
+ public:
+  /// Adds epoch k: J_k (empty where unknown) and its differences sensor - GNSS at the
+  /// configured latency (NaN where absent).
+  void add(const Eigen::MatrixXd& j, const Eigen::Vector3d& difference);
+  /// sigma_m |Jbar_a|: the systematic standard deviation of angle a's mean difference, rad; NaN
+  /// where no epoch has the difference or one that has it has no J_k.
+  double systematic_sd(int a, double sigma_m) const;
+
+ private:
+  Eigen::RowVectorXd sum_[3];
+  std::size_t n_[3] = {0, 0, 0};
+  bool unknown_[3] = {false, false, false};
+};
+
 /// How the survey's BF error reaches each epoch of the series.
 struct SurveyPropagation {
   /// Per epoch of the series: J_k (survey_sensitivity) with one column per coordinate of every
@@ -29,6 +49,9 @@ struct SurveyPropagation {
   /// epoch did not use; rad/m. An empty matrix where unknown.
   std::vector<Eigen::MatrixXd> sensitivity;
   double sigma_m = 0.0;  ///< survey precision of each BF coordinate (1 sigma), m
+  /// Instead of `sensitivity` (left empty): the means already formed over the series with the
+  /// differences at the configured latency.
+  std::optional<SensitivityMean> mean;
 };
 
 struct SensorDiagnostics {

@@ -32,6 +32,8 @@
 /// CSV header is used. iXblue $PHTRO/$PHOCT are counted as "unsupported attitude sentence".
 
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -93,5 +95,32 @@ SensorLog parse_sensor_log(std::string_view text, const std::string& source, con
 
 /// Reads and parses a sensor log file. Throws InputError when it cannot be read.
 SensorLog read_sensor_log(const std::string& path, const SensorReadOptions& options);
+
+/// A sensor log file read incrementally, block by block (FileLines): the samples of
+/// read_sensor_log handed out as they are read, in file order, with the same accounting and
+/// errors. Memory is one block of the file and the samples not yet taken.
+class SensorStream {
+ public:
+  /// Opens `path`. Throws InputError when it cannot be opened or the options' date is invalid.
+  SensorStream(const std::string& path, const SensorReadOptions& options);
+  ~SensorStream();
+  SensorStream(SensorStream&&) noexcept;
+  SensorStream& operator=(SensorStream&&) noexcept;
+
+  /// Reads up to `lines` more lines and appends their samples to `out`. Returns false once the
+  /// file has ended and every sample has been handed out. Throws InputError for a CSV without a
+  /// usable header, as read_sensor_log does.
+  bool read(std::vector<attitude::AttitudeSample>& out, std::size_t lines = 4096);
+
+  /// The file's log without its samples (they were handed out), after reading what is left.
+  SensorLog finish();
+
+  /// Bytes of the file read so far.
+  std::uint64_t bytes_consumed() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace attcal::io

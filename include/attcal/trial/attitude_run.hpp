@@ -26,6 +26,8 @@ struct AttitudeRun {
   std::size_t global_test_failed = 0;              ///< solved epochs whose chi-square test failed
 };
 
+/// The reader options a survey's [gnss] section asks for.
+io::PositionReadOptions position_read_options(const io::GnssSection& gnss);
 /// The estimator settings a survey asks for.
 SolveOptions solve_options(const io::Survey& survey);
 /// The antenna geometry of a survey.

@@ -20,6 +20,7 @@
 #include "attcal/report/summary.hpp"
 #include "attcal/trial/attitude_run.hpp"
 #include "attcal/trial/solve_epoch.hpp"
+#include "attcal/trial/vessel_speed.hpp"
 
 namespace attcal::trial {
 
@@ -66,18 +67,6 @@ TrialRun run_trial(const io::Survey& survey);
 TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::SensorSection& options,
                         const std::optional<SurveyErrorModel>& survey_error = std::nullopt,
                         const io::SoundingsSection& soundings = {});
-
-/// Speed over ground of the vessel (antenna 1, m/s) at each of `epochs` (GPST, increasing), from
-/// antenna 1's positions: the record at the epoch (within max_time_offset_s) and its neighbours
-/// in the log, v = |horizontal part of (p_next - p_prev)| / (t_next - t_prev), the horizontal
-/// part in the ENU frame at the record's own position. The position files carry no velocity
-/// columns (RTKLIB .pos velocities are optional and not read), so the positions are
-/// differentiated. Position noise sigma (per horizontal axis, white) gives a speed noise of
-/// sigma sqrt(2) / (2 spacing) per axis: 7 mm/s (0.014 kn) for 1 cm at 1 Hz.
-/// nullopt where the record, or a neighbour within 1.5 median spacings, is missing or worse
-/// than `min_quality`.
-std::vector<std::optional<double>> vessel_speed_mps(const io::PositionLog& antenna1, std::span<const Time> epochs,
-                                                    double max_time_offset_s, io::PositionQuality min_quality);
 
 /// Per solved epoch of `run` (in order), J = d(marine attitude)/d(BF coordinates of antennas
 /// 2..n), rad/m (calibration::survey_sensitivity), mapped onto all antennas but the first; an

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// @file
+/// The field check with its inputs streamed: every position file and the sensor log read block
+/// by block on a thread of its own, the antennas' records merged by time into epochs, the epochs
+/// solved in blocks on every core, and the sensor aligned to them as they come out, in epoch
+/// order. Memory grows with the GNSS epochs kept for the outputs, and with the sensor's samples,
+/// which the latency and misalignment diagnostics re-align at other latencies (about 48 bytes
+/// each), never with the size of the position files.
+///
+/// The results are exactly those of run_trial and run_attitude (same epochs, numbers and
+/// accounting; the output order never depends on the threads), except that the position logs
+/// and the sensor log of the result keep their accounting without their records and samples.
+/// Two cases are handed to run_trial / run_attitude, which read the files whole: a position file
+/// whose times go back (its records must be sorted before epochs can be formed), and an input
+/// that stops the run with an InputError (so that the error, and which file it names when more
+/// than one is bad, are the ones the whole-file run gives).
+
+#include <cstdint>
+#include <functional>
+
+#include "attcal/io/survey.hpp"
+#include "attcal/trial/attitude_run.hpp"
+#include "attcal/trial/trial_run.hpp"
+
+namespace attcal::trial {
+
+/// How far the reading of a streamed run has come.
+struct StreamProgress {
+  std::uint64_t bytes_read = 0;   ///< of all input files, so far
+  std::uint64_t bytes_total = 0;  ///< their sizes
+};
+
+struct StreamOptions {
+  /// Called on the calling thread after each block of epochs while the inputs are read, and once
+  /// more when they have all been read; may be empty.
+  std::function<void(const StreamProgress&)> progress;
+  /// Threads solving epochs; 0: one per hardware thread.
+  unsigned solver_threads = 0;
+};
+
+/// run_trial, streamed. Throws what run_trial throws.
+TrialRun stream_trial(const io::Survey& survey, const StreamOptions& options = {});
+
+/// run_attitude, streamed. Throws what run_attitude throws.
+AttitudeRun stream_attitude(const io::Survey& survey, const StreamOptions& options = {});
+
+}  // namespace attcal::trial

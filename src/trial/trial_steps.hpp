@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The steps of a field check that the whole-file run (compare_sensor) and the streamed one
+// (stream_trial) share, so that both give the same results.
+
+#include <Eigen/Core>
+#include <optional>
+#include <span>
+
+#include "attcal/attitude/epoch_attitude.hpp"
+#include "attcal/attitude/sample.hpp"
+#include "attcal/calibration/alignment.hpp"
+#include "attcal/calibration/sensor_diagnostics.hpp"
+#include "attcal/io/survey.hpp"
+#include "attcal/trial/attitude_run.hpp"
+#include "attcal/trial/epoch_assembly.hpp"
+#include "attcal/trial/solve_epoch.hpp"
+#include "attcal/trial/trial_run.hpp"
+
+namespace attcal::trial::detail {
+
+/// Appends an epoch's attitude to the run and counts it (solved, failed global test, excluded
+/// antenna, or rejected under its status; examples are 1-based epoch numbers).
+void add_epoch(AttitudeRun& run, attitude::EpochAttitude e);
+
+/// J (survey_sensitivities) of solved epoch `e`, rebuilt from its assembled epoch `g`; an empty
+/// matrix where the antennas it used cannot be told.
+Eigen::MatrixXd epoch_survey_sensitivity(const GnssEpoch& g, const attitude::EpochAttitude& e,
+                                         const AntennaGeometry& geometry, const SolveOptions& solve);
+
+/// The alignment options of a survey's [sensor] section.
+calibration::AlignOptions align_options(const io::SensorSection& options);
+
+/// The rest of a field check once run.attitude and run.sensor are set and the sensor (on GPST,
+/// `samples`) is aligned to the solved epochs: Tables 2 and 3, the accounting, the diagnostics
+/// (`propagation` may be nullptr), the bins with `speed` (per solved epoch, or empty) and the
+/// soundings.
+void complete_comparison(TrialRun& run, std::span<const attitude::AttitudeSample> samples,
+                         const calibration::Alignment& alignment, const calibration::SurveyPropagation* propagation,
+                         std::span<const std::optional<double>> speed, const io::SensorSection& options,
+                         const io::SoundingsSection& soundings);
+
+}  // namespace attcal::trial::detail

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/trial/vessel_speed.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "attcal/geodesy/geodetic.hpp"
+
+namespace attcal::trial {
+
+void VesselSpeed::add_record(const Time& time, const Eigen::Vector3d& ecef_m) {
+  if (records_ > 0) spacing_s_.push_back(seconds_between(time, window_.back().time));
+  window_.push_back({time, ecef_m});
+  ++records_;
+  resolve(false);
+}
+
+void VesselSpeed::add_epoch(const Time& time) {
+  waiting_.push_back(time);
+  resolve(false);
+}
+
+void VesselSpeed::resolve(bool last) {
+  while (!waiting_.empty()) {
+    const Time& e = waiting_.front();
+    Candidate c;
+    if (records_ > 0) {
+      while (k_ + 1 < records_ && seconds_between(record(k_ + 1).time, e) <= 0.0) ++k_;
+      if (!last && k_ + 1 >= records_) return;  // a later record may still be at or before the epoch
+      // The nearer of the record at or before the epoch and the one after it.
+      std::size_t n = k_;
+      if (k_ + 1 < records_ &&
+          std::abs(seconds_between(record(k_ + 1).time, e)) < std::abs(seconds_between(record(k_).time, e))) {
+        n = k_ + 1;
+      }
+      if (!last && n + 1 >= records_) return;  // its next neighbour has not come yet
+      if (!(std::abs(seconds_between(record(n).time, e)) > max_time_offset_s_ || n == 0 || n + 1 >= records_)) {
+        const Record& prev = record(n - 1);
+        const Record& here = record(n);
+        const Record& next = record(n + 1);
+        c.found = true;
+        c.step_before_s = seconds_between(here.time, prev.time);
+        c.step_after_s = seconds_between(next.time, here.time);
+        if (c.step_before_s > 0.0 && c.step_after_s > 0.0) {
+          const double dt = seconds_between(next.time, prev.time);
+          const geodesy::Geodetic g = geodesy::geodetic_from_ecef(here.ecef_m);
+          const Eigen::Vector3d v_enu = geodesy::enu_from_ecef(g.lat_rad, g.lon_rad) * (next.ecef_m - prev.ecef_m) / dt;
+          c.speed_mps = v_enu.head<2>().norm();
+        }
+      }
+    } else if (!last) {
+      return;
+    }
+    candidates_.push_back(c);
+    waiting_.pop_front();
+    // Later epochs need no record before k_ - 1 (the window always keeps the latest record).
+    while (window_first_ + 1 < k_) {
+      window_.pop_front();
+      ++window_first_;
+    }
+  }
+}
+
+std::vector<std::optional<double>> VesselSpeed::finish() {
+  resolve(true);
+  std::vector<std::optional<double>> out(candidates_.size());
+  if (records_ < 3) return out;
+  std::vector<double> spacing = spacing_s_;
+  std::nth_element(spacing.begin(), spacing.begin() + static_cast<std::ptrdiff_t>(spacing.size() / 2), spacing.end());
+  const double max_step = 1.5 * spacing[spacing.size() / 2];
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    const Candidate& c = candidates_[i];
+    if (!c.found || !(c.step_before_s > 0.0) || c.step_before_s > max_step || !(c.step_after_s > 0.0) ||
+        c.step_after_s > max_step) {
+      continue;
+    }
+    out[i] = c.speed_mps;
+  }
+  return out;
+}
+
+std::vector<std::optional<double>> vessel_speed_mps(const io::PositionLog& antenna1, std::span<const Time> epochs,
+                                                    double max_time_offset_s, io::PositionQuality min_quality) {
+  // Antenna 1's usable records in time order.
+  std::vector<const io::PositionRecord*> r;
+  for (const io::PositionRecord& p : antenna1.records) {
+    if (static_cast<int>(p.quality) <= static_cast<int>(min_quality)) r.push_back(&p);
+  }
+  std::stable_sort(r.begin(), r.end(), [](const io::PositionRecord* a, const io::PositionRecord* b) {
+    return seconds_between(a->time, b->time) < 0.0;
+  });
+  VesselSpeed speed(max_time_offset_s);
+  for (const io::PositionRecord* p : r) speed.add_record(p->time, p->ecef_m);
+  for (const Time& t : epochs) speed.add_epoch(t);
+  return speed.finish();
+}
+
+}  // namespace attcal::trial

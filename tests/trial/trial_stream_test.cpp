@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: MIT
+// The streamed field check (trial_stream.hpp) against the whole-file one (run_trial,
+// run_attitude) on simulated trials: attitude.csv, comparison.csv and summary.json byte for byte,
+// whatever the number of solver threads, for every sensor format and for position files with
+// duplicated, junk and missing lines, and for those it hands on to the whole-file run (times
+// going back, an input error).
+
+#include "attcal/trial/trial_stream.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "attcal/core/error.hpp"
+#include "attcal/io/survey.hpp"
+#include "attcal/report/attitude_csv.hpp"
+#include "attcal/report/comparison_report.hpp"
+#include "attcal/sim/scenario.hpp"
+#include "attcal/sim/simulate.hpp"
+#include "attcal/trial/outputs.hpp"
+#include "sim/sim_test_support.hpp"
+
+namespace attcal::trial {
+namespace {
+
+namespace fs = std::filesystem;
+
+// What a field check writes that carries its results.
+std::string outputs(const TrialRun& run) {
+  return report::attitude_csv(run.attitude.epochs) + report::comparison_csv(run.differences) +
+         trial_summary(run).dump(2);
+}
+
+sim::Scenario base(double duration_s, double gnss_rate_hz) {
+  sim::Scenario s;
+  s.trial.seed = 31;
+  s.trial.duration_s = duration_s;
+  s.trial.gnss_rate_hz = gnss_rate_hz;
+  s.gnss_errors.float_fraction = 0.05;
+  s.gnss_errors.missing_fraction = 0.03;  // antenna 1 missing now and then too
+  s.sensor.corrupted_fraction = 0.01;
+  s.sensor.dropout_count = 3;
+  return s;
+}
+
+// Simulates the scenario into a fresh folder, applies `edit` to it, and reads its survey.
+io::Survey simulated(const sim::Scenario& s, const std::function<void(const fs::path&)>& edit = {}) {
+  const fs::path dir = sim::testing::fresh_dir();
+  sim::simulate(s, dir.string());
+  if (edit) edit(dir);
+  return io::read_survey((dir / "survey.toml").string());
+}
+
+void write_lines(const fs::path& file, const std::vector<std::string>& lines) {
+  std::ofstream out(file, std::ios::binary);
+  for (const std::string& l : lines) out << l << '\n';
+}
+
+void expect_same_as_whole_file_run(const io::Survey& survey) {
+  const std::string expected = outputs(run_trial(survey));
+  for (unsigned threads : {1u, 2u, 3u}) {
+    StreamOptions o;
+    o.solver_threads = threads;
+    EXPECT_EQ(outputs(stream_trial(survey, o)), expected) << threads << " solver threads";
+  }
+  const AttitudeRun whole = run_attitude(survey);
+  const AttitudeRun streamed = stream_attitude(survey);
+  EXPECT_EQ(report::attitude_csv(streamed.epochs), report::attitude_csv(whole.epochs));
+  ASSERT_EQ(streamed.positions.size(), whole.positions.size());
+  for (std::size_t i = 0; i < whole.positions.size(); ++i) {
+    EXPECT_EQ(streamed.positions[i].data_lines, whole.positions[i].data_lines);
+    EXPECT_EQ(streamed.positions[i].rejected.total(), whole.positions[i].rejected.total());
+    EXPECT_EQ(streamed.duplicate_records[i].total(), whole.duplicate_records[i].total());
+  }
+}
+
+TEST(StreamTrial, SameOutputsAsTheWholeFileRunForEverySensorFormat) {
+  for (const sim::SensorFormat f : {sim::SensorFormat::psxn, sim::SensorFormat::pashr, sim::SensorFormat::tss1,
+                                    sim::SensorFormat::csv}) {
+    sim::Scenario s = base(240.0, 5.0);
+    s.sensor.format = f;
+    if (f == sim::SensorFormat::tss1) s.sensor.roll_definition = sim::RollDefinition::tss;
+    if (f == sim::SensorFormat::csv) s.sensor.latency_s = 0.05;
+    SCOPED_TRACE(static_cast<int>(f));
+    expect_same_as_whole_file_run(simulated(s));
+  }
+}
+
+TEST(StreamTrial, SameOutputsWithDuplicatedJunkAndMissingPositionLines) {
+  const io::Survey survey = simulated(base(120.0, 10.0), [](const fs::path& dir) {
+    for (const char* name : {"A1", "A3"}) {
+      const fs::path file = dir / "gnss" / (std::string(name) + ".pos");
+      std::vector<std::string> lines = sim::testing::read_lines(file.string());
+      std::vector<std::string> edited;
+      for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (i % 97 == 50) continue;                          // a missing record
+        edited.push_back(lines[i]);
+        if (i % 131 == 60) edited.push_back(lines[i]);       // the same record twice: a duplicate epoch
+        if (i % 173 == 70) edited.push_back("garbage 1 2");  // a wrong column count
+      }
+      write_lines(file, edited);
+    }
+  });
+  expect_same_as_whole_file_run(survey);
+}
+
+TEST(StreamTrial, APositionFileWhoseTimesGoBackIsSortedAsTheWholeFileRunSortsIt) {
+  const io::Survey survey = simulated(base(60.0, 5.0), [](const fs::path& dir) {
+    const fs::path file = dir / "gnss" / "A2.pos";
+    std::vector<std::string> lines = sim::testing::read_lines(file.string());
+    std::swap(lines[lines.size() / 2], lines[lines.size() / 2 + 3]);
+    write_lines(file, lines);
+  });
+  expect_same_as_whole_file_run(survey);
+}
+
+TEST(StreamTrial, AnInputErrorIsTheWholeFileRunsError) {
+  const io::Survey survey = simulated(base(30.0, 1.0), [](const fs::path& dir) {
+    fs::remove(dir / "mru" / "mru.nmea");
+    write_lines(dir / "gnss" / "A3.pos", {"2018/11/20 06:30:19.600 1 2 3"});  // no column labels
+  });
+  std::string expected;
+  try {
+    run_trial(survey);
+  } catch (const InputError& e) {
+    expected = e.what();
+  }
+  ASSERT_NE(expected.find("A3.pos:1: no column-label header line"), std::string::npos) << expected;
+  try {
+    stream_trial(survey);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), expected);
+  }
+}
+
+TEST(StreamTrial, ProgressEndsWithEveryInputByteRead) {
+  const io::Survey survey = simulated(base(60.0, 5.0));
+  std::uint64_t total = fs::file_size(survey.sensor->file);
+  for (const io::SurveyAntenna& a : survey.antennas) total += fs::file_size(a.positions);
+  std::vector<StreamProgress> seen;
+  StreamOptions o;
+  o.progress = [&](const StreamProgress& p) { seen.push_back(p); };
+  stream_trial(survey, o);
+  ASSERT_FALSE(seen.empty());
+  for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i].bytes_read, seen[i - 1].bytes_read);
+  EXPECT_EQ(seen.back().bytes_total, total);
+  EXPECT_EQ(seen.back().bytes_read, total);
+}
+
+}  // namespace
+}  // namespace attcal::trial
