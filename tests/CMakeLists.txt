@@ -60,6 +60,7 @@ attcal_test(report_test SOURCES report/display_series_test.cpp report/histogram_
             LIBS attcal::trial attcal::sim)
 add_subdirectory(gnss)
 add_subdirectory(cli)
+add_subdirectory(reference)
 add_subdirectory(bad_input)
 add_subdirectory(browser)
 

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "attcal/core/error.hpp"
 #include "attcal/io/survey.hpp"
 #include "attcal/trial/attitude_run.hpp"
 #include "attcal/trial/outputs.hpp"
@@ -30,6 +31,9 @@ Runner add_attitude_command(CLI::App& app) {
   sub->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   return [o]() {
     const io::Survey survey = io::read_survey(o->survey);
+    if (survey.reference) {
+      throw InputError(survey.path, 0, "no [antennas]: the survey compares the sensor with its [reference] (attcal run)");
+    }
     auto progress = std::make_unique<Progress>(o->quiet);
     const trial::AttitudeRun run = trial::stream_attitude(survey, progress->stream_options());
     const std::string dir = output_dir(survey, o->out);

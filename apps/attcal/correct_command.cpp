@@ -12,6 +12,7 @@
 #include "attcal/io/survey.hpp"
 #include "attcal/io/text_file.hpp"
 #include "attcal/trial/outputs.hpp"
+#include "attcal/trial/reference_run.hpp"
 #include "attcal/trial/trial_run.hpp"
 #include "command.hpp"
 
@@ -33,8 +34,9 @@ Runner add_correct_command(CLI::App& app) {
   sub->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   return [o]() {
     const io::Survey survey = io::read_survey(o->survey);
-    const trial::TrialRun run = trial::run_trial(survey);
-    const calibration::Comparison& c = run.comparison;
+    // With [reference], the corrections are those of the comparison with the reference.
+    const calibration::Comparison c =
+        survey.reference ? trial::run_reference(survey).comparison : trial::run_trial(survey).comparison;
     auto or_zero = [](const calibration::AngleComparison& a) { return a.difference.n > 0 ? a.correction_rad : 0.0; };
     const io::AngleCorrection correction{or_zero(c.heading), or_zero(c.pitch), or_zero(c.roll)};
     io::CorrectionCounts counts;

@@ -8,6 +8,8 @@
 #include "attcal/io/survey.hpp"
 #include "attcal/report/report_assets.hpp"
 #include "attcal/trial/outputs.hpp"
+#include "attcal/trial/reference_outputs.hpp"
+#include "attcal/trial/reference_run.hpp"
 #include "attcal/trial/trial_run.hpp"
 #include "attcal/trial/trial_stream.hpp"
 #include "command.hpp"
@@ -16,6 +18,27 @@
 #include "progress.hpp"
 
 namespace attcal::cli {
+
+namespace {
+
+// A survey with [reference]: the sensor against another attitude source (trial/reference_run.hpp).
+int run_reference_comparison(const io::Survey& survey, const std::string& out, bool strict, bool quiet, bool json) {
+  const trial::ReferenceRun run = trial::run_reference(survey);
+  const std::string dir = output_dir(survey, out);
+  trial::write_reference_outputs(run, survey, dir);
+  if (json) {
+    std::printf("%s\n", trial::reference_summary(run).dump(2).c_str());
+  } else if (!quiet) {
+    std::printf("%s", trial::reference_report_markdown(run, survey).c_str());
+    std::printf("Wrote %s/{comparison.csv,summary.json,report.md}\n", dir.c_str());
+  }
+  const calibration::Comparison& c = run.comparison;
+  auto failed = [](const calibration::AngleComparison& a) { return a.difference.n > 0 && !a.pass; };
+  if (strict && (failed(c.heading) || failed(c.pitch) || failed(c.roll))) return kExitNominalExceeded;
+  return kExitOk;
+}
+
+}  // namespace
 
 Runner add_run_command(CLI::App& app) {
   struct Options {
@@ -29,13 +52,17 @@ Runner add_run_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "run", "Field check: GNSS attitude, the sensor aligned and compared; writes attitude.csv, comparison.csv, "
              "summary.json, report.md and report.html.");
-  sub->add_option("survey", o->survey, "Survey file (TOML)")->required();
+  sub->add_option("survey", o->survey,
+                  "Survey file (TOML); with [reference] instead of [antennas], the sensor is compared with that "
+                  "log (comparison.csv, summary.json, report.md)")
+      ->required();
   sub->add_option("--out", o->out, "Output folder (default: the survey's [output] dir, else out/ beside it)");
   sub->add_flag("--strict", o->strict, "Exit with status 3 when an angle's RMSE exceeds the nominal accuracy");
   sub->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   sub->add_flag("--json", o->json, "Print summary.json on standard output instead of the report");
   return [o]() {
     const io::Survey survey = io::read_survey(o->survey);
+    if (survey.reference) return run_reference_comparison(survey, o->out, o->strict, o->quiet, o->json);
     const report::ReportAssets assets = report::read_report_assets((data_dir() / "report").lexically_normal().string());
     auto progress = std::make_unique<Progress>(o->quiet);
     const trial::TrialRun run = trial::stream_trial(survey, progress->stream_options());

@@ -3,6 +3,7 @@ attcal_module(report
     attitude_csv.cpp
     summary.cpp
     comparison_report.cpp
+    reference_report.cpp
     diagnostics_report.cpp
     motion_report.cpp
     display_series.cpp

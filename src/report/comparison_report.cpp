@@ -20,11 +20,6 @@ nlohmann::json precision_json(const calibration::AngleStatistics& s) {
   return {{"mean", arcsec(s.mean)}, {"std", arcsec(s.std)}, {"min", arcsec(s.min)}, {"max", arcsec(s.max)}};
 }
 
-nlohmann::json difference_json(const calibration::AngleStatistics& s) {
-  return {{"n", s.n},          {"mean", arcsec(s.mean)}, {"std", arcsec(s.std)},
-          {"min", arcsec(s.min)}, {"max", arcsec(s.max)},   {"rmse", arcsec(s.rmse)}};
-}
-
 std::string cell(double v, const char* spec) {
   return std::isfinite(v) ? fmt::format(fmt::runtime(spec), v) : std::string();
 }
@@ -32,6 +27,11 @@ std::string cell(double v, const char* spec) {
 std::string dms(double rad) { return std::isfinite(rad) ? calibration::format_dms(rad) : std::string("-"); }
 
 }  // namespace
+
+nlohmann::json difference_json(const calibration::AngleStatistics& s) {
+  return {{"n", s.n},          {"mean", arcsec(s.mean)}, {"std", arcsec(s.std)},
+          {"min", arcsec(s.min)}, {"max", arcsec(s.max)},   {"rmse", arcsec(s.rmse)}};
+}
 
 void add_comparison_json(const calibration::Comparison& c, nlohmann::json& summary) {
   summary["gnss_precision_arcsec"] = {{"heading", precision_json(c.gnss_sigma_heading)},
@@ -46,17 +46,17 @@ void add_comparison_json(const calibration::Comparison& c, nlohmann::json& summa
   summary["nominal_pass"] = {{"heading", c.heading.pass}, {"pitch", c.pitch.pass}, {"roll", c.roll.pass}};
 }
 
-std::string comparison_csv(std::span<const calibration::EpochDifference> differences) {
+std::string comparison_csv(std::span<const calibration::EpochDifference> differences, std::string_view against) {
   fmt::memory_buffer out;
   fmt::format_to(std::back_inserter(out),
-                 "time_gpst,gnss_heading_deg,gnss_pitch_deg,gnss_roll_deg,sensor_heading_deg,sensor_pitch_deg,"
-                 "sensor_roll_deg,diff_heading_arcsec,diff_pitch_arcsec,diff_roll_arcsec\n");
+                 "time_gpst,{0}_heading_deg,{0}_pitch_deg,{0}_roll_deg,sensor_heading_deg,sensor_pitch_deg,"
+                 "sensor_roll_deg,diff_heading_arcsec,diff_pitch_arcsec,diff_roll_arcsec\n",
+                 against);
+  auto heading_cell = [](double rad) { return cell(std::isfinite(rad) ? wrap_360_deg(rad_to_deg(rad)) : rad, "{:.7f}"); };
   for (const calibration::EpochDifference& d : differences) {
-    const double sensor_heading = d.sensor.heading_rad;
-    fmt::format_to(std::back_inserter(out), "{},{:.7f},{:.7f},{:.7f},{},{},{},{},{},{}\n", format_iso(d.time, 3),
-                   wrap_360_deg(rad_to_deg(d.gnss.heading_rad)), rad_to_deg(d.gnss.pitch_rad),
-                   rad_to_deg(d.gnss.roll_rad),
-                   cell(std::isfinite(sensor_heading) ? wrap_360_deg(rad_to_deg(sensor_heading)) : sensor_heading, "{:.7f}"),
+    fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{}\n", format_iso(d.time, 3),
+                   heading_cell(d.gnss.heading_rad), cell(rad_to_deg(d.gnss.pitch_rad), "{:.7f}"),
+                   cell(rad_to_deg(d.gnss.roll_rad), "{:.7f}"), heading_cell(d.sensor.heading_rad),
                    cell(rad_to_deg(d.sensor.pitch_rad), "{:.7f}"), cell(rad_to_deg(d.sensor.roll_rad), "{:.7f}"),
                    cell(rad_to_arcsec(d.heading_rad), "{:.2f}"), cell(rad_to_arcsec(d.pitch_rad), "{:.2f}"),
                    cell(rad_to_arcsec(d.roll_rad), "{:.2f}"));

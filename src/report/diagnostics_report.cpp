@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 
@@ -83,7 +84,10 @@ void add_diagnostics_json(const calibration::SensorDiagnostics& d, nlohmann::jso
   };
 }
 
-std::string diagnostics_markdown(const calibration::SensorDiagnostics& d) {
+std::string diagnostics_markdown(const calibration::SensorDiagnostics& d, ComparedWith with) {
+  const bool gnss = with == ComparedWith::gnss;
+  const char* other = gnss ? "GNSS" : "reference";       // "sensor − GNSS"
+  const char* others = gnss ? "the GNSS" : "the reference's";  // "the GNSS angular rates"
   fmt::memory_buffer out;
   auto o = std::back_inserter(out);
   const calibration::LatencyEstimate& l = d.latency;
@@ -92,17 +96,19 @@ std::string diagnostics_markdown(const calibration::SensorDiagnostics& d) {
     fmt::format_to(o,
                    "The sensor's stamps are late by **{}** ± {} (1σ) beyond the configured latency "
                    "(positive: the sensor reports what happened earlier), from {} epochs by least squares of "
-                   "the three angles' differences on the GNSS angular rates, jointly with the biases, in {} "
+                   "the {} angles' differences on {} angular rates, jointly with the biases, in {} "
                    "re-alignments. The standard error allows for autocorrelated residuals (Newey-West, "
                    "bandwidth {} epochs); as if they were white it would be {}.\n\n",
-                   ms(l.estimate_s), ms(l.sd_s), l.epochs, l.iterations, l.bandwidth, ms(l.sd_white_s));
+                   ms(l.estimate_s), ms(l.sd_s), l.epochs, gnss ? "three" : "compared", others, l.iterations, l.bandwidth, ms(l.sd_white_s));
   } else {
     fmt::format_to(o, "Not estimated: {}.\n\n", l.why);
   }
-  if (!l.curve.empty()) {
-    fmt::format_to(o, "Cross-correlation of the sensor's pitch and roll with the GNSS's against the shift beyond the "
+  const bool has_curve = std::any_of(l.curve.begin(), l.curve.end(),
+                                     [](const calibration::CrossCorrelationPoint& p) { return std::isfinite(p.correlation); });
+  if (has_curve) {
+    fmt::format_to(o, "Cross-correlation of the sensor's pitch and roll with {} against the shift beyond the "
                       "configured latency: peak at {}.\n\n| shift | correlation |\n|---|---|\n",
-                   ms(l.curve_peak_s));
+                   gnss ? "the GNSS's" : "the reference's", ms(l.curve_peak_s));
     for (const calibration::CrossCorrelationPoint& p : l.curve) {
       fmt::format_to(o, "| {:+.3f} s | {} |\n", p.lag_s,
                      std::isfinite(p.correlation) ? fmt::format("{:.6f}", p.correlation) : std::string("-"));
@@ -116,15 +122,15 @@ std::string diagnostics_markdown(const calibration::SensorDiagnostics& d) {
     const double angles[3] = {m.angles.pitch_rad, m.angles.roll_rad, m.angles.heading_rad};
     const int idx[3] = {1, 2, 0};
     fmt::format_to(o,
-                   "The rotation from the GNSS body frame to the sensor's frame, estimated on SO(3) from {} "
+                   "The rotation from {} body frame to the sensor's frame, estimated on SO(3) from {} "
                    "epochs (the sensor re-aligned at the estimated latency), as the angles the sensor reads at "
                    "level attitude (heading clockwise positive, pitch bow up, roll starboard down):\n\n"
                    "| | pitch | roll | heading |\n|---|---|---|---|\n",
-                   m.epochs);
+                   others, m.epochs);
     fmt::format_to(o, "| mounting angle | {} | {} | {} |\n", dms(angles[0]), dms(angles[1]), dms(angles[2]));
     fmt::format_to(o, "| sd | {} | {} | {} |\n", dms(m.sd_rad[1]), dms(m.sd_rad[2]), dms(m.sd_rad[0]));
-    fmt::format_to(o, "| std of sensor − GNSS | {} | {} | {} |\n", dms(m.std_before_rad[1]), dms(m.std_before_rad[2]),
-                   dms(m.std_before_rad[0]));
+    fmt::format_to(o, "| std of sensor − {} | {} | {} | {} |\n", other, dms(m.std_before_rad[1]),
+                   dms(m.std_before_rad[2]), dms(m.std_before_rad[0]));
     fmt::format_to(o, "| std after the rotation | {} | {} | {} |\n", dms(m.std_after_rad[1]), dms(m.std_after_rad[2]),
                    dms(m.std_after_rad[0]));
     auto share = [&](int a) {
@@ -160,12 +166,17 @@ std::string diagnostics_markdown(const calibration::SensorDiagnostics& d) {
   fmt::format_to(o, "| 95 % interval | {} to {} | {} to {} | {} to {} |\n\n", dms(u[0]->ci95_low_rad),
                  dms(u[0]->ci95_high_rad), dms(u[1]->ci95_low_rad), dms(u[1]->ci95_high_rad), dms(u[2]->ci95_low_rad),
                  dms(u[2]->ci95_high_rad));
-  fmt::format_to(o,
-                 "The random part shrinks with the effective number of independent epochs, not with n: the "
-                 "differences are autocorrelated. The systematic part is the survey's error of the antennas' BF "
-                 "coordinates, the same at every epoch, propagated through the adjustment; it does not shrink "
-                 "with n.{}\n\n",
-                 d.has_systematic ? "" : " (Not propagated for this run: the systematic part is unknown.)");
+  fmt::format_to(o, "The random part shrinks with the effective number of independent epochs, not with n: the "
+                    "differences are autocorrelated. ");
+  if (gnss) {
+    fmt::format_to(o,
+                   "The systematic part is the survey's error of the antennas' BF coordinates, the same at every "
+                   "epoch, propagated through the adjustment; it does not shrink with n.{}\n\n",
+                   d.has_systematic ? "" : " (Not propagated for this run: the systematic part is unknown.)");
+  } else {
+    fmt::format_to(o, "A comparison with another sensor has no antenna survey to propagate: the systematic part is "
+                      "the reference's own bias, which these data cannot tell from the sensor's.\n\n");
+  }
   return fmt::to_string(out);
 }
 

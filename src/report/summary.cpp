@@ -53,6 +53,12 @@ void reasons_markdown(const RejectionTally& tally, const char* where, fmt::memor
 
 }  // namespace
 
+std::string reasons_markdown(const RejectionTally& tally, const char* where) {
+  fmt::memory_buffer out;
+  reasons_markdown(tally, where, out);
+  return fmt::to_string(out);
+}
+
 std::string accounting_markdown(const EpochAccount& e, std::span<const InputAccount> inputs) {
   fmt::memory_buffer out;
   auto o = std::back_inserter(out);

@@ -7,6 +7,8 @@ attcal_module(trial
     accounting.cpp
     outputs.cpp
     trial_run.cpp
+    reference_run.cpp
+    reference_outputs.cpp
     trial_stream.cpp
     vessel_speed.cpp
   DEPS attcal::io attcal::report attcal::calibration attcal::attitude attcal::geodesy attcal::time attcal::core)

@@ -16,12 +16,17 @@ namespace attcal::report {
 /// added to `summary` with exactly design.md's keys. Statistics of no sample are null.
 void add_comparison_json(const calibration::Comparison& c, nlohmann::json& summary);
 
+/// {"n", "mean", "std", "min", "max", "rmse"} of one angle's differences, arc seconds (null
+/// where there are none): an angle's entry of "sensor_minus_gnss_arcsec".
+nlohmann::json difference_json(const calibration::AngleStatistics& s);
+
 /// comparison.csv: one row per compared epoch,
 ///   time_gpst,gnss_heading_deg,gnss_pitch_deg,gnss_roll_deg,sensor_heading_deg,sensor_pitch_deg,
 ///   sensor_roll_deg,diff_heading_arcsec,diff_pitch_arcsec,diff_roll_arcsec
 /// (differences sensor - GNSS, heading wrapped to (-180, 180] deg; empty where an angle is
-/// missing).
-std::string comparison_csv(std::span<const calibration::EpochDifference> differences);
+/// missing). `against` names the columns of what the sensor is compared with ("gnss",
+/// "reference": reference_heading_deg, ...).
+std::string comparison_csv(std::span<const calibration::EpochDifference> differences, std::string_view against = "gnss");
 
 /// Table 2 (GNSS precision) and Table 3 (sensor - GNSS) as Markdown tables in the paper's
 /// order (pitch, roll, heading) and DMS form, followed by the correction and the verdict.

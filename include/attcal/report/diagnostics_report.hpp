@@ -24,7 +24,11 @@ namespace attcal::report {
 /// Adds "latency_s", "misalignment_arcsec", "correction_uncertainty_arcsec" and "diagnostics".
 void add_diagnostics_json(const calibration::SensorDiagnostics& d, nlohmann::json& summary);
 
-/// Sections "Latency", "Mounting misalignment" and "Correction uncertainty" for report.md.
-std::string diagnostics_markdown(const calibration::SensorDiagnostics& d);
+/// What the sensor was compared with: the GNSS attitude, or another sensor (trial/reference_run.hpp).
+enum class ComparedWith { gnss, reference };
+
+/// Sections "Latency", "Mounting misalignment" and "Correction uncertainty" for report.md,
+/// worded for what the sensor was compared with.
+std::string diagnostics_markdown(const calibration::SensorDiagnostics& d, ComparedWith with = ComparedWith::gnss);
 
 }  // namespace attcal::report

@@ -46,6 +46,10 @@ nlohmann::json detail_json(const RejectionTally& tally);
 nlohmann::json epochs_json(const EpochAccount& account);
 nlohmann::json input_json(const InputAccount& account);
 
+/// A Markdown list item per reason, "  - n × reason (where 3, 17, ...)", `where` naming the
+/// examples ("lines", "epochs").
+std::string reasons_markdown(const RejectionTally& tally, const char* where);
+
 /// The accounting as Markdown: where every epoch and every input line went, with the first line
 /// numbers (or epoch numbers) of each reason.
 std::string accounting_markdown(const EpochAccount& epochs, std::span<const InputAccount> inputs);
