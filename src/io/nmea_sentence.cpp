@@ -18,6 +18,9 @@ std::optional<double> parse_degrees_minutes(std::string_view v, std::size_t degr
   const std::size_t dot = v.find('.');
   const std::size_t int_len = dot == std::string_view::npos ? v.size() : dot;
   if (int_len != degree_digits + 2) return std::nullopt;
+  for (std::size_t i = 0; i < v.size(); ++i) {  // digits and the point: no sign in either part
+    if (i != dot && (v[i] < '0' || v[i] > '9')) return std::nullopt;
+  }
   int deg = 0;
   auto [p, ec] = std::from_chars(v.data(), v.data() + degree_digits, deg);
   if (ec != std::errc{} || p != v.data() + degree_digits) return std::nullopt;
@@ -91,8 +94,9 @@ std::optional<double> parse_nmea_number(std::string_view f) {
 
 std::optional<double> parse_nmea_time_of_day(std::string_view f) {
   if (f.size() < 6) return std::nullopt;
-  for (int i = 0; i < 6; ++i) {
-    if (f[i] < '0' || f[i] > '9') return std::nullopt;
+  if (f.size() > 6 && f[6] != '.') return std::nullopt;  // hhmmss, then nothing or '.' and digits
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (i != 6 && (f[i] < '0' || f[i] > '9')) return std::nullopt;
   }
   const int hh = (f[0] - '0') * 10 + (f[1] - '0');
   const int mm = (f[2] - '0') * 10 + (f[3] - '0');

@@ -2,7 +2,6 @@
 #include "attcal/time/time.hpp"
 
 #include <cassert>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -27,10 +26,15 @@ std::int64_t floor_div(std::int64_t a, std::int64_t b) {
   return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
 }
 
-bool parse_int(std::string_view s, int& out) {
+// A fixed-width field of decimal digits: no sign (from_chars would take "-1" for a minute).
+bool parse_digits(std::string_view s, int& out) {
   if (s.empty()) return false;
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc{} && p == s.data() + s.size();
+  out = 0;
+  for (const char c : s) {
+    if (c < '0' || c > '9') return false;
+    out = out * 10 + (c - '0');
+  }
+  return true;
 }
 
 }  // namespace
@@ -108,8 +112,8 @@ bool parse_iso(std::string_view s, TimeScale scale, Time& out) {
   if (!s.empty() && (s.back() == 'Z' || s.back() == 'z')) s.remove_suffix(1);
   if (s.size() < 10 || s[4] != '-' || s[7] != '-') return false;
   CalendarTime c;
-  if (!parse_int(s.substr(0, 4), c.year) || !parse_int(s.substr(5, 2), c.month) ||
-      !parse_int(s.substr(8, 2), c.day)) {
+  if (!parse_digits(s.substr(0, 4), c.year) || !parse_digits(s.substr(5, 2), c.month) ||
+      !parse_digits(s.substr(8, 2), c.day)) {
     return false;
   }
   if (c.year < Time::kMinYear || c.year > Time::kMaxYear || c.month < 1 || c.month > 12 || c.day < 1 || c.day > 31) {
@@ -122,9 +126,9 @@ bool parse_iso(std::string_view s, TimeScale scale, Time& out) {
   }
   if (s.size() > 10) {
     if ((s[10] != 'T' && s[10] != ' ') || s.size() < 19 || s[13] != ':' || s[16] != ':') return false;
-    if (!parse_int(s.substr(11, 2), c.hour) || !parse_int(s.substr(14, 2), c.minute)) return false;
+    if (!parse_digits(s.substr(11, 2), c.hour) || !parse_digits(s.substr(14, 2), c.minute)) return false;
     int whole = 0;
-    if (!parse_int(s.substr(17, 2), whole)) return false;
+    if (!parse_digits(s.substr(17, 2), whole)) return false;
     if (c.hour > 23 || c.minute > 59 || whole > 60) return false;
     std::int64_t frac_ns = 0;
     if (s.size() > 19) {

@@ -60,6 +60,12 @@ TEST(NmeaFields, TimeOfDay) {
   EXPECT_DOUBLE_EQ(*parse_nmea_time_of_day("000000.16"), 0.16);
   EXPECT_FALSE(parse_nmea_time_of_day("246000"));
   EXPECT_FALSE(parse_nmea_time_of_day("17281"));
+  // Seconds are two digits (found by fuzzing: "08030027", a $PHINF status word, read as 08:03:27).
+  EXPECT_FALSE(parse_nmea_time_of_day("08030027"));
+  EXPECT_FALSE(parse_nmea_time_of_day("1728145"));
+  EXPECT_FALSE(parse_nmea_time_of_day("120005e1"));
+  EXPECT_FALSE(parse_nmea_time_of_day("172814.0.1"));
+  EXPECT_DOUBLE_EQ(*parse_nmea_time_of_day("235960.5"), 86400.5);  // a leap second
 }
 
 TEST(NmeaFields, LatitudeLongitude) {
@@ -69,6 +75,13 @@ TEST(NmeaFields, LatitudeLongitude) {
   EXPECT_FALSE(parse_nmea_latitude("9100.0", "N"));
   EXPECT_FALSE(parse_nmea_latitude("3723.4", "X"));
   EXPECT_FALSE(parse_nmea_longitude("3723.4", "E"));  // two degree digits for a longitude
+  // Signs inside the digits (found by fuzzing: "-307" was read as -3 deg + 7 min, 2.88 deg S
+  // for a field marked N).
+  EXPECT_FALSE(parse_nmea_latitude("-307", "N"));
+  EXPECT_FALSE(parse_nmea_latitude("37-3.4", "N"));
+  EXPECT_FALSE(parse_nmea_latitude("37+3.4", "N"));
+  EXPECT_FALSE(parse_nmea_longitude("-1756.3", "W"));
+  EXPECT_FALSE(parse_nmea_longitude("01756.-3", "W"));
 }
 
 }  // namespace

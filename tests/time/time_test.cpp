@@ -71,7 +71,9 @@ TEST(Time, ParsesIsoWithAnyDecimals) {
 TEST(Time, RejectsMalformedIso) {
   Time t;
   for (const char* s : {"", "2014-13-01", "2014-02-30", "2014-08-01T25:00:00", "2014-08-01T00:00:00.",
-                        "2014-08-01T00:00:00.1x", "2014/08/01", "2014-08-01T00:00"}) {
+                        "2014-08-01T00:00:00.1x", "2014/08/01", "2014-08-01T00:00",
+                        // signed fields (found by fuzzing: "-1" seconds read as one second back)
+                        "2014-08-01T00:00:-1.951Z", "2014-08-01T-1:00:00", "2014-08-01T00:-1:00", "2014-08--1"}) {
     EXPECT_FALSE(parse_iso(s, TimeScale::utc, t)) << s;
   }
 }

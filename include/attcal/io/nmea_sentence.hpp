@@ -55,7 +55,8 @@ unsigned nmea_checksum(std::string_view body);
 /// malformed.
 std::optional<double> parse_nmea_number(std::string_view field);
 
-/// Parses "hhmmss[.sss]" into seconds of day [0, 86400). nullopt when malformed or out of range.
+/// Parses "hhmmss[.sss]" into seconds of day [0, 86401) (a leap second, 23:59:60.x, counts past
+/// 86400). nullopt when malformed or out of range.
 std::optional<double> parse_nmea_time_of_day(std::string_view field);
 
 /// Parses NMEA latitude "ddmm.mmmm" with hemisphere "N"/"S" into degrees; longitude
