@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -35,7 +36,13 @@ NumberStyle style_of(std::string_view text) {
   return st;
 }
 
+// A change of an angle below 1e-9 deg (4 micro-arcseconds) is no change: the conversions'
+// round trip (degrees, radians, the convention and back) moves a value by a few ulps, which a
+// field written with more decimals than a double keeps would show.
+constexpr int kComparedDecimals = 9;
+
 double round_to(double v, int decimals) {
+  if (decimals > std::numeric_limits<double>::digits10) return v;  // no more decimals to round
   const double scale = std::pow(10.0, decimals);
   return std::round(v * scale) / scale;
 }
@@ -122,14 +129,15 @@ class LineCorrector {
       e.text = format_tss1(new_deg);
     } else {
       const NumberStyle st = style_of(old_text);
+      // Left as written when the corrected angle rounds to the field's text: within half its
+      // last decimal ("360.00" stays as written for a heading of 0).
+      const double change = heading ? wrap_180_deg(new_deg - old_deg) : new_deg - old_deg;
+      if (std::abs(change) < 0.5 * std::pow(10.0, -std::min(st.decimals, kComparedDecimals))) return true;
       double v = round_to(new_deg, st.decimals);
-      const double old_v = round_to(old_deg, st.decimals);
       if (heading) {
         if (v >= 360.0) v -= 360.0;
-        if (v == wrap_360_deg(old_v)) return true;  // "360.00" stays as written
-      } else {
-        if (std::abs(v) > 90.0) return false;  // the reader would reject it
-        if (v == old_v) return true;
+      } else if (std::abs(v) > 90.0) {
+        return false;  // the reader would reject it
       }
       e.text = format_like(st, v);
     }

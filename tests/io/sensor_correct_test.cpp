@@ -202,6 +202,12 @@ TEST(SensorCorrect, ZeroCorrectionKeepsEveryByte) {
   }
   const std::string edge = nmea("HEHDT,360.00,T") + "\n" + nmea("PSXN,23,-0.00,+0.00,000.00,0.13") + "\r\n";
   EXPECT_EQ(correct_sensor_log(edge, {}, {}), edge);
+  // More decimals than a double keeps (found by fuzzing: the few ulps of the conversions' round
+  // trip rewrote the field with a zero correction); 400 decimals overflowed the rounding's scale.
+  const std::string long_decimals = nmea("PSXN,23,1.99,0.90,30.111111111111111111111111111111111106,0.00") + "\n" +
+                                    nmea("PSXN,23,1.99,0." + std::string(400, '9') + ",30.11,0.00") + "\n";
+  EXPECT_EQ(correct_sensor_log(long_decimals, {}, {}), long_decimals);
+  expect_round_trip(with_logger_tags(long_decimals), {}, kCorrection, kHalfHundredthArcsec);
   SensorReadOptions tss;
   tss.format = SensorFormat::tss1;
   const std::string vectors = example_vectors("tss1.txt");
