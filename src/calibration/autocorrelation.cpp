@@ -24,15 +24,50 @@ std::vector<double> dense(std::span<const double> x, std::span<const std::int64_
   return d;
 }
 
-// sum over grid pairs (i, i + lag) both present of a_i a_{i+lag}.
-double lag_product(const std::vector<double>& d, std::size_t lag) {
-  double s = 0.0;
-  for (std::size_t i = 0; i + lag < d.size(); ++i) {
-    const double a = d[i], b = d[i + lag];
-    if (!std::isnan(a) && !std::isnan(b)) s += a * b;
+// The lag sums g(k) = sum over grid pairs (i, i + k) both present of d_i d_{i+k}, kBatch
+// consecutive lags per pass over the present values: each lag's sum adds the same products in the
+// same order (ascending i) as a pass of its own would, so the sums are exactly those; the lags'
+// additions are interleaved so that they overlap in the processor, and the holes of the grid are
+// never visited.
+class LagSums {
+ public:
+  explicit LagSums(const std::vector<double>& d) : d_(d) {
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      if (!std::isnan(d[i])) present_.push_back(i);
+    }
   }
-  return s;
-}
+
+  double operator()(std::size_t lag) {
+    if (!filled_ || lag < first_ || lag >= first_ + kBatch) fill(lag);
+    return sums_[lag - first_];
+  }
+
+ private:
+  static constexpr std::size_t kBatch = 8;
+
+  void fill(std::size_t k0) {
+    double s[kBatch] = {};
+    const std::size_t n = d_.size();
+    for (const std::size_t i : present_) {
+      if (i + k0 >= n) break;
+      const double a = d_[i];
+      const double* b = d_.data() + i + k0;
+      const std::size_t lags = std::min(kBatch, n - i - k0);
+      for (std::size_t l = 0; l < lags; ++l) {
+        if (!std::isnan(b[l])) s[l] += a * b[l];
+      }
+    }
+    std::copy(s, s + kBatch, sums_);
+    first_ = k0;
+    filled_ = true;
+  }
+
+  const std::vector<double>& d_;
+  std::vector<std::size_t> present_;
+  bool filled_ = false;
+  std::size_t first_ = 0;  // lag of sums_[0]
+  double sums_[kBatch] = {};
+};
 
 // Centred dense layout and its lag-0 sum of squares.
 std::vector<double> centred_dense(std::span<const double> x, std::span<const std::int64_t> index) {
@@ -47,7 +82,7 @@ std::vector<double> centred_dense(std::span<const double> x, std::span<const std
 // Geyer's initial positive sequence on the lag sums g(k) (g(0) > 0): tau_int and the truncation
 // lag; lags beyond max_lag are not used.
 template <typename LagSum>
-void geyer(LagSum g, double g0, std::size_t max_lag, double& tau_int, std::size_t& lag) {
+void geyer(LagSum& g, double g0, std::size_t max_lag, double& tau_int, std::size_t& lag) {
   double sum = 0.0;  // sum of Gamma_m over the accepted pairs
   lag = 0;
   for (std::size_t m = 0;; ++m) {
@@ -87,9 +122,10 @@ std::vector<double> autocorrelation(std::span<const double> x, std::span<const s
   rho[0] = 1.0;
   if (x.size() < 2) return rho;
   const std::vector<double> d = centred_dense(x, index);
-  const double c0 = lag_product(d, 0);
+  LagSums g(d);
+  const double c0 = g(0);
   if (!(c0 > 0.0)) return rho;
-  for (std::size_t k = 1; k <= max_lag; ++k) rho[k] = lag_product(d, k) / c0;
+  for (std::size_t k = 1; k <= max_lag; ++k) rho[k] = g(k) / c0;
   return rho;
 }
 
@@ -100,9 +136,10 @@ EffectiveSampleSize effective_sample_size(std::span<const double> x, std::span<c
   e.n_eff = static_cast<double>(e.n);
   if (e.n < 2) return e;
   const std::vector<double> d = centred_dense(x, index);
-  const double c0 = lag_product(d, 0);
+  LagSums g(d);
+  const double c0 = g(0);
   if (!(c0 > 0.0)) return e;
-  geyer([&](std::size_t k) { return lag_product(d, k); }, c0, e.n / 2, e.tau_int, e.truncation_lag);
+  geyer(g, c0, e.n / 2, e.tau_int, e.truncation_lag);
   e.n_eff = std::clamp(static_cast<double>(e.n) / e.tau_int, 1.0, static_cast<double>(e.n));
   return e;
 }
@@ -110,10 +147,11 @@ EffectiveSampleSize effective_sample_size(std::span<const double> x, std::span<c
 double hac_variance(std::span<const double> psi, std::span<const std::int64_t> index, std::size_t bandwidth) {
   if (psi.empty()) return 0.0;
   const std::vector<double> d = dense(psi, index);
-  double v = lag_product(d, 0);
+  LagSums g(d);
+  double v = g(0);
   for (std::size_t k = 1; k <= bandwidth && k < d.size(); ++k) {
     const double w = 1.0 - static_cast<double>(k) / static_cast<double>(bandwidth + 1);
-    v += 2.0 * w * lag_product(d, k);
+    v += 2.0 * w * g(k);
   }
   return std::max(v, 0.0);
 }
