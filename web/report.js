@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The figures of attcal's report.html, drawn with uPlot from the data the page embeds
-// (<script id="attcal-data">, written by src/report/html_report.cpp). The series arrive already
+// (<script id="attcal-data">, written by src/report/html_report.cpp, or reference_html.cpp for a
+// comparison with another sensor: then the gnss_* series are the reference's, there is no GNSS
+// precision, track or bins, and only the compared angles have a chart). The series arrive already
 // reduced for display; the statistics they are set against come from summary.json (data.summary).
 // Every chart drawn is listed in window.attcalCharts ({id, plot}) for the browser test.
 (function () {
@@ -19,6 +21,10 @@
   };
   const font = '12px system-ui, -apple-system, "Segoe UI", Roboto, Helvetica, Arial, sans-serif';
   const angles = ['heading', 'pitch', 'roll'];
+  // What the sensor is compared with.
+  const reference = summary.compared_with === 'reference';
+  const other = reference ? 'reference' : 'GNSS';
+  const differenceKey = reference ? 'sensor_minus_reference_arcsec' : 'sensor_minus_gnss_arcsec';
 
   const fixed = (d) => (u, v) => (v == null || !isFinite(v) ? '\u2013' : v.toFixed(d));
   const mod360 = (v) => ((v % 360) + 360) % 360;
@@ -100,24 +106,37 @@
     const headingValue = (u, v) => (v == null ? '\u2013' : mod360(v).toFixed(4) + '\u00b0');
     const degreeValue = (u, v) => (v == null ? '\u2013' : v.toFixed(4) + '\u00b0');
     timeChart('attitude-heading', 'heading', [
-      line('GNSS heading', colour.gnss, { value: headingValue }),
+      line(other + ' heading', colour.gnss, { value: headingValue }),
       line('sensor heading', colour.sensor, { value: headingValue, dash: [6, 3] }),
     ], [a.x, a.gnss_heading, a.sensor_heading], heading);
     for (const angle of ['pitch', 'roll']) {
       timeChart('attitude-' + angle, angle, [
-        line('GNSS ' + angle, colour.gnss, { value: degreeValue }),
+        line(other + ' ' + angle, colour.gnss, { value: degreeValue }),
         line('sensor ' + angle, colour.sensor, { value: degreeValue, dash: [6, 3] }),
       ], [a.x, a['gnss_' + angle], a['sensor_' + angle]], degrees);
     }
   }
 
-  // Sensor - GNSS with the mean difference +-1 sigma of the GNSS attitude.
+  // Sensor - GNSS with the mean difference +-1 sigma of the GNSS attitude; sensor - reference with
+  // its mean (the reference gives no sigma).
   function differenceCharts() {
     const d = data.differences;
     for (const angle of angles) {
-      const mean = arcsecAt(['sensor_minus_gnss_arcsec', angle, 'mean']);
+      const mean = arcsecAt([differenceKey, angle, 'mean']);
       const m = mean == null ? null : mean;
       const sigma = d['sigma_' + angle];
+      if (!sigma) {
+        const centre = d.x.map((x, i) => (d[angle][i] == null || m == null ? null : m));
+        const opts = timeOptions('sensor \u2212 ' + other + ', arc seconds', { values: (u, vals) => vals.map((v) => v.toFixed(0) + '"') });
+        opts.series = [
+          { label: 'GPST', value: '{YYYY}-{MM}-{DD} {HH}:{mm}:{ss}' },
+          line(angle + ' difference', colour[angle], { value: fixed(1) }),
+          line('mean', colour.mean, { width: 2, dash: [6, 4], value: fixed(1) }),
+        ];
+        const plot = make('difference-' + angle, opts, [d.x, d[angle], centre]);
+        if (plot) timeCharts.push(plot);
+        continue;
+      }
       const upper = sigma.map((s) => (s == null || m == null ? null : m + s));
       const lower = sigma.map((s) => (s == null || m == null ? null : m - s));
       const centre = d.x.map((x, i) => (d[angle][i] == null || m == null ? null : m));
@@ -148,11 +167,11 @@
       if (!h || !h.edges || h.edges.length < 2) continue;
       const centres = h.counts.map((c, k) => 0.5 * (h.edges[k] + h.edges[k + 1]));
       const width = h.edges[1] - h.edges[0];
-      const stats = summary.sensor_minus_gnss_arcsec[angle];
+      const stats = summary[differenceKey][angle];
       const normal = centres.map((c) => (stats.std > 0 ? stats.n * width * normalDensity(c, stats.mean, stats.std) : null));
       make('histogram-' + angle, {
         scales: { x: { time: false, range: () => [h.edges[0], h.edges[h.edges.length - 1]] }, y: { range: (u, lo, hi) => [0, hi * 1.08] } },
-        axes: [axis('sensor \u2212 GNSS, arc seconds', { values: (u, vals) => vals.map((v) => v.toFixed(0)), size: 36, labelSize: 18 }),
+        axes: [axis('sensor \u2212 ' + other + ', arc seconds', { values: (u, vals) => vals.map((v) => v.toFixed(0)), size: 36, labelSize: 18 }),
           axis('epochs')],
         cursor: { drag: { x: false, y: false } },
         legend: { show: false },
@@ -168,6 +187,7 @@
 
   function precisionChart() {
     const p = data.precision;
+    if (!p) return;
     timeChart('precision', 'standard deviation, arc seconds', angles.map((a) => line('\u03c3 ' + a, colour[a], { value: fixed(2) })),
       [p.x, p.heading, p.pitch, p.roll], { values: (u, vals) => vals.map((v) => v.toFixed(0) + '"') });
   }
@@ -184,6 +204,7 @@
 
   function trackChart() {
     const t = data.track;
+    if (!t) return;
     const keep = t.x.map((x, i) => i).filter((i) => t.lat[i] != null && t.lon[i] != null);
     if (keep.length === 0) return;
     const lon = keep.map((i) => t.lon[i]);
@@ -282,7 +303,7 @@
 
   function crossCorrelationChart() {
     const curve = summary.diagnostics.latency.cross_correlation || [];
-    if (curve.length === 0) return;
+    if (!curve.some((p) => p.correlation != null)) return;
     make('cross-correlation', {
       scales: { x: { time: false } },
       axes: [axis('shift beyond the configured latency, s', { values: (u, vals) => vals.map((v) => v.toFixed(2)), size: 36, labelSize: 18 }),
@@ -296,6 +317,7 @@
   // Mean +- standard error of each angle's difference per bin.
   function binCharts() {
     const bins = summary.diagnostics.bins;
+    if (!bins) return;
     const titles = { heading: 'GNSS heading', turn_rate: '|turn rate|', speed: 'speed over ground', roll: '|roll|', pitch: '|pitch|' };
     for (const key of ['heading', 'turn_rate', 'speed', 'roll', 'pitch']) {
       const list = bins[key] || [];

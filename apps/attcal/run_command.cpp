@@ -23,14 +23,15 @@ namespace {
 
 // A survey with [reference]: the sensor against another attitude source (trial/reference_run.hpp).
 int run_reference_comparison(const io::Survey& survey, const std::string& out, bool strict, bool quiet, bool json) {
+  const report::ReportAssets assets = report::read_report_assets((data_dir() / "report").lexically_normal().string());
   const trial::ReferenceRun run = trial::run_reference(survey);
   const std::string dir = output_dir(survey, out);
-  trial::write_reference_outputs(run, survey, dir);
+  trial::write_reference_outputs(run, survey, dir, assets);
   if (json) {
     std::printf("%s\n", trial::reference_summary(run).dump(2).c_str());
   } else if (!quiet) {
     std::printf("%s", trial::reference_report_markdown(run, survey).c_str());
-    std::printf("Wrote %s/{comparison.csv,summary.json,report.md}\n", dir.c_str());
+    std::printf("Wrote %s/{comparison.csv,summary.json,report.md,report.html}\n", dir.c_str());
   }
   const calibration::Comparison& c = run.comparison;
   auto failed = [](const calibration::AngleComparison& a) { return a.difference.n > 0 && !a.pass; };
@@ -54,7 +55,7 @@ Runner add_run_command(CLI::App& app) {
              "summary.json, report.md and report.html.");
   sub->add_option("survey", o->survey,
                   "Survey file (TOML); with [reference] instead of [antennas], the sensor is compared with that "
-                  "log (comparison.csv, summary.json, report.md)")
+                  "log (comparison.csv, summary.json, report.md, report.html)")
       ->required();
   sub->add_option("--out", o->out, "Output folder (default: the survey's [output] dir, else out/ beside it)");
   sub->add_flag("--strict", o->strict, "Exit with status 3 when an angle's RMSE exceeds the nominal accuracy");

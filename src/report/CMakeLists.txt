@@ -4,6 +4,7 @@ attcal_module(report
     summary.cpp
     comparison_report.cpp
     reference_report.cpp
+    reference_html.cpp
     diagnostics_report.cpp
     motion_report.cpp
     display_series.cpp

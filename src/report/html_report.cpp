@@ -20,51 +20,17 @@
 namespace attcal::report {
 namespace {
 
+using html::clock_s;
+using html::embeddable;
 using html::escape;
 using html::pointer;
+using html::rounded_array;
+using html::series_json;
+using html::unwrapped_heading_deg;
 using html::Unit;
 using html::value;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// 1980-01-06T00:00:00 (the GPST epoch) in seconds after 1970-01-01T00:00:00 on a calendar without
-// leap seconds: a GPST time plus this is its GPST clock reading as a Unix-style time stamp, which
-// the page formats as calendar time without a zone conversion.
-constexpr double kGpstEpochUnixS = 315964800.0;
-
-double clock_s(const Time& t) { return t.seconds() + kGpstEpochUnixS; }
-
-// Rounded to a multiple of `step`: the page carries what a chart can show, not 17 digits.
-double rounded(double v, double step) { return std::isfinite(v) ? std::round(v / step) * step : kNaN; }
-
-nlohmann::json rounded_array(const std::vector<double>& v, double step) {
-  nlohmann::json a = nlohmann::json::array();
-  for (double x : v) a.push_back(std::isfinite(x) ? nlohmann::json(rounded(x, step)) : nlohmann::json(nullptr));
-  return a;
-}
-
-struct Named {
-  const char* name;
-  double step;  // rounding of the values, their unit
-};
-
-nlohmann::json series_json(const DisplaySeries& d, std::initializer_list<Named> names) {
-  nlohmann::json j = {{"x", rounded_array(d.x, 1e-3)}, {"epochs", d.epochs}, {"reduced", d.reduced}};
-  std::size_t s = 0;
-  for (const Named& n : names) j[n.name] = rounded_array(d.y[s++], n.step);
-  return j;
-}
-
-// Heading made continuous (no jump at north), degrees: the first value in [0, 360), each next
-// one the previous plus the wrapped change. The page labels it modulo 360.
-std::vector<double> unwrapped_heading_deg(std::span<const calibration::EpochDifference> differences) {
-  std::vector<double> h;
-  h.reserve(differences.size());
-  for (const calibration::EpochDifference& d : differences) {
-    const double v = wrap_360_deg(rad_to_deg(d.gnss.heading_rad));
-    h.push_back(h.empty() ? v : h.back() + wrap_180_deg(v - wrap_360_deg(h.back())));
-  }
-  return h;
-}
 
 nlohmann::json page_data(const HtmlReportInput& in) {
   const std::size_t n = in.differences.size();
@@ -121,22 +87,6 @@ nlohmann::json page_data(const HtmlReportInput& in) {
     j["histograms"][angles[a]] = {{"edges", rounded_array(h.edges, 1e-6)}, {"counts", h.counts}};
   }
   return j;
-}
-
-// JSON inside <script type="application/json">: every '<' (only ever inside a string) written as
-// \u003c, so that no text in the data can end the element.
-std::string embeddable(const nlohmann::json& j) {
-  const std::string text = j.dump();
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    if (c == '<') {
-      out += "\\u003c";
-    } else {
-      out += c;
-    }
-  }
-  return out;
 }
 
 std::string span_text(const DataSpan& s) {

@@ -37,6 +37,9 @@ const nlohmann::json& member(const nlohmann::json& j, std::string_view key) {
   return it == j.end() ? null : *it;
 }
 
+// A comparison with another sensor (trial/reference_outputs.hpp) rather than with GNSS.
+bool against_reference(const nlohmann::json& s) { return member(s, "compared_with") == "reference"; }
+
 }  // namespace
 
 std::string tables_section(const nlohmann::json& s, const calibration::Comparison& c) {
@@ -85,30 +88,37 @@ std::string latency_section(const nlohmann::json& s) {
   fmt::memory_buffer out;
   auto o = std::back_inserter(out);
   const nlohmann::json& d = member(member(s, "diagnostics"), "latency");
+  const bool reference = against_reference(s);
   fmt::format_to(o, "<section id=\"latency\"><h2>Latency</h2>\n");
   if (member(d, "ok") == true) {
     fmt::format_to(o,
                    "<p>The sensor's stamps are late by <strong>{}</strong> &plusmn; {} (1&sigma;) beyond the "
-                   "configured latency (positive: the sensor reports what happened earlier), from {} epochs by "
-                   "least squares of the three angles' differences on the GNSS angular rates, jointly with the "
+                   "configured latency{} (positive: the sensor reports what happened earlier), from {} epochs by "
+                   "least squares of the {} angles' differences on {} angular rates, jointly with the "
                    "biases, in {} re-alignments. The standard error allows for autocorrelated residuals "
                    "(Newey-West, bandwidth {} epochs); as if they were white it would be {}.</p>\n",
                    value(s, "/latency_s/estimate", Unit::ms, "span"), value(s, "/latency_s/sd", Unit::ms, "span"),
-                   value(s, "/diagnostics/latency/epochs", Unit::count, "span"),
+                   reference ? " and beyond the reference's stamps" : "",
+                   value(s, "/diagnostics/latency/epochs", Unit::count, "span"), reference ? "compared" : "three",
+                   reference ? "the reference's" : "the GNSS",
                    value(s, "/diagnostics/latency/iterations", Unit::count, "span"),
                    value(s, "/diagnostics/latency/hac_bandwidth_epochs", Unit::count, "span"),
                    value(s, "/diagnostics/latency/sd_white_s", Unit::ms, "span"));
   } else {
     fmt::format_to(o, "<p>Not estimated: {}.</p>\n", escape(member(d, "why").is_string() ? member(d, "why").get<std::string>() : ""));
   }
-  if (member(d, "cross_correlation").is_array() && !member(d, "cross_correlation").empty()) {
+  // The curve needs pitch or roll in both (a gyrocompass has neither).
+  bool curve = false;
+  for (const nlohmann::json& p : member(d, "cross_correlation")) curve = curve || member(p, "correlation").is_number();
+  if (curve) {
+    const char* other = reference ? "reference" : "GNSS";
     fmt::format_to(o,
-                   "<p>Cross-correlation of the sensor's pitch and roll with the GNSS's against the shift beyond "
+                   "<p>Cross-correlation of the sensor's pitch and roll with the {}'s against the shift beyond "
                    "the configured latency: peak at {}.</p>\n"
-                   "<figure><figcaption>Correlation of sensor and GNSS pitch and roll against the shift applied to "
+                   "<figure><figcaption>Correlation of sensor and {} pitch and roll against the shift applied to "
                    "the sensor's stamps; dashed: the latency estimate.</figcaption><div class=\"chart\" "
                    "id=\"chart-cross-correlation\"></div></figure>\n",
-                   value(s, "/diagnostics/latency/cross_correlation_peak_s", Unit::ms, "span"));
+                   other, value(s, "/diagnostics/latency/cross_correlation_peak_s", Unit::ms, "span"), other);
   }
   fmt::format_to(o, "</section>\n");
   return fmt::to_string(out);
@@ -124,17 +134,18 @@ std::string misalignment_section(const nlohmann::json& s) {
                    escape(member(d, "why").is_string() ? member(d, "why").get<std::string>() : ""));
     return fmt::to_string(out);
   }
+  const bool reference = against_reference(s);
   fmt::format_to(o,
-                 "<p>The rotation from the GNSS body frame to the sensor's frame, estimated on SO(3) from {} "
+                 "<p>The rotation from {} body frame to the sensor's frame, estimated on SO(3) from {} "
                  "epochs (the sensor re-aligned at the estimated latency), as the angles the sensor reads at "
                  "level attitude (heading clockwise positive, pitch bow up, roll starboard down).</p>\n"
                  "<table id=\"misalignment-table\" class=\"data\">\n",
-                 value(s, "/diagnostics/misalignment/epochs", Unit::count, "span"));
+                 reference ? "the reference's" : "the GNSS", value(s, "/diagnostics/misalignment/epochs", Unit::count, "span"));
   table_head(o);
   fmt::format_to(o, "<tbody>\n");
   angle_row(o, s, "mounting angle", "misalignment_arcsec", "estimate", Unit::dms);
   angle_row(o, s, "sd", "misalignment_arcsec", "sd", Unit::dms);
-  fmt::format_to(o, "<tr><th scope=\"row\">std of sensor &minus; GNSS</th>");
+  fmt::format_to(o, "<tr><th scope=\"row\">std of sensor &minus; {}</th>", reference ? "reference" : "GNSS");
   for (std::string_view a : kTableOrder) {
     fmt::format_to(o, "{}",
                    value(s, pointer({"diagnostics", "misalignment", "explained", a, "std_before_arcsec"}), Unit::dms, "td", "num"));
@@ -191,10 +202,14 @@ std::string uncertainty_section(const nlohmann::json& s) {
   const bool systematic = member(member(member(s, "diagnostics"), "correction_uncertainty"), "systematic_propagated") == true;
   fmt::format_to(o,
                  "</tr>\n</tbody></table>\n<p class=\"note\">The random part shrinks with the effective number of "
-                 "independent epochs, not with n: the differences are autocorrelated. The systematic part is the "
-                 "survey's error of the antennas' BF coordinates, the same at every epoch, propagated through the "
-                 "adjustment; it does not shrink with n.{}</p></section>\n",
-                 systematic ? "" : " Not propagated for this run: the systematic part is unknown.");
+                 "independent epochs, not with n: the differences are autocorrelated. {}</p></section>\n",
+                 against_reference(s)
+                     ? std::string("A comparison with another sensor has no antenna survey to propagate: the "
+                                   "systematic part is the reference's own bias, which these data cannot tell from the "
+                                   "sensor's.")
+                     : std::string("The systematic part is the survey's error of the antennas' BF coordinates, the "
+                                   "same at every epoch, propagated through the adjustment; it does not shrink with n.") +
+                           (systematic ? "" : " Not propagated for this run: the systematic part is unknown."));
   return fmt::to_string(out);
 }
 

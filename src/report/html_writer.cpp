@@ -34,7 +34,53 @@ std::string_view unit_name(Unit unit) {
   return "";
 }
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kGpstEpochUnixS = 315964800.0;  // 1980-01-06T00:00:00 after 1970-01-01T00:00:00
+
+double rounded(double v, double step) { return std::isfinite(v) ? std::round(v / step) * step : kNaN; }
+
 }  // namespace
+
+nlohmann::json rounded_array(const std::vector<double>& v, double step) {
+  nlohmann::json a = nlohmann::json::array();
+  for (double x : v) a.push_back(std::isfinite(x) ? nlohmann::json(rounded(x, step)) : nlohmann::json(nullptr));
+  return a;
+}
+
+double clock_s(const Time& t) { return t.seconds() + kGpstEpochUnixS; }
+
+nlohmann::json series_json(const DisplaySeries& d, std::initializer_list<Named> names) {
+  nlohmann::json j = {{"x", rounded_array(d.x, 1e-3)}, {"epochs", d.epochs}, {"reduced", d.reduced}};
+  std::size_t s = 0;
+  for (const Named& n : names) j[n.name] = rounded_array(d.y[s++], n.step);
+  return j;
+}
+
+std::string embeddable(const nlohmann::json& j) {
+  const std::string text = j.dump();
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    if (c == '<') {
+      out += "\\u003c";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::vector<double> unwrapped_heading_deg(std::span<const calibration::EpochDifference> differences) {
+  std::vector<double> h;
+  h.reserve(differences.size());
+  double last = kNaN;
+  for (const calibration::EpochDifference& d : differences) {
+    const double v = wrap_360_deg(rad_to_deg(d.gnss.heading_rad));
+    if (std::isfinite(v)) last = std::isfinite(last) ? last + wrap_180_deg(v - wrap_360_deg(last)) : v;
+    h.push_back(std::isfinite(v) ? last : kNaN);
+  }
+  return h;
+}
 
 std::string escape(std::string_view text) {
   std::string out;

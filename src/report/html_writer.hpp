@@ -6,10 +6,13 @@
 
 #include <initializer_list>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "attcal/calibration/comparison.hpp"
+#include "attcal/report/display_series.hpp"
 #include "attcal/time/time.hpp"
 
 namespace attcal::report::html {
@@ -51,6 +54,33 @@ std::string file(const std::string& path, const std::string& base);
 
 /// "YYYY-MM-DD hh:mm:ss.sss" and the scale.
 std::string time_text(const Time& t);
+
+/// A GPST time as its GPST clock reading in Unix-style seconds (1980-01-06 is 315 964 800 s after
+/// 1970-01-01 on a calendar without leap seconds), which the page formats as calendar time
+/// without a zone conversion.
+double clock_s(const Time& t);
+
+/// The values rounded to multiples of `step` (their unit), NaN as null.
+nlohmann::json rounded_array(const std::vector<double>& v, double step);
+
+/// One series of a DisplaySeries by its name in the page's data, its values rounded to `step`
+/// (their unit): the page carries what a chart can show, not 17 digits.
+struct Named {
+  const char* name;
+  double step;
+};
+
+/// {"x": [...] (ms), "epochs", "reduced", name: [...], ...}, NaN as null.
+nlohmann::json series_json(const DisplaySeries& d, std::initializer_list<Named> names);
+
+/// JSON for <script type="application/json">: every '<' (only ever inside a string) written as
+/// \u003c, so that no text in the data can end the element.
+std::string embeddable(const nlohmann::json& j);
+
+/// The differences' reference heading (EpochDifference::gnss) made continuous (no jump at north),
+/// degrees: the first value in [0, 360), each next one the previous plus the wrapped change; NaN
+/// where absent, the next one continuing from the last present. The page labels it modulo 360.
+std::vector<double> unwrapped_heading_deg(std::span<const calibration::EpochDifference> differences);
 
 /// The three angles in the paper's table order (pitch, roll, heading).
 inline constexpr std::string_view kTableOrder[3] = {"pitch", "roll", "heading"};

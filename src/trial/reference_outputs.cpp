@@ -7,6 +7,7 @@
 
 #include "attcal/report/comparison_report.hpp"
 #include "attcal/report/diagnostics_report.hpp"
+#include "attcal/report/reference_html.hpp"
 #include "attcal/report/reference_report.hpp"
 #include "attcal/report/summary.hpp"
 #include "attcal/trial/outputs.hpp"
@@ -90,10 +91,42 @@ std::string reference_report_markdown(const ReferenceRun& run, const io::Survey&
   return md;
 }
 
-void write_reference_outputs(const ReferenceRun& run, const io::Survey& survey, const std::string& dir) {
+namespace {
+
+template <class Items, class TimeOf>
+report::DataSpan data_span(std::string what, std::string file, const Items& items, TimeOf time_of) {
+  report::DataSpan s{std::move(what), std::move(file), items.size(), {}, {}};
+  if (!items.empty()) {
+    s.first = time_of(items.front());
+    s.last = time_of(items.back());
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string reference_report_html(const ReferenceRun& run, const io::Survey& survey, const report::ReportAssets& assets) {
+  const nlohmann::json summary = reference_summary(run);
+  auto time = [](const auto& item) { return item.time; };
+  const std::vector<report::DataSpan> spans{
+      data_span("sensor samples read", run.sensor.source, run.sensor.samples, time),
+      data_span("reference samples read", run.reference.source, run.reference.samples, time),
+      data_span("compared epochs (GPST)", "", run.differences, time)};
+  return report::reference_report_html({.survey = survey,
+                                        .summary = summary,
+                                        .comparison = run.comparison,
+                                        .differences = run.differences,
+                                        .compared = compared(run.angles),
+                                        .spans = spans},
+                                       assets);
+}
+
+void write_reference_outputs(const ReferenceRun& run, const io::Survey& survey, const std::string& dir,
+                             const report::ReportAssets& assets) {
   write_output_file(dir, "comparison.csv", report::comparison_csv(run.differences, "reference"));
   write_output_file(dir, "summary.json", reference_summary(run).dump(2) + "\n");
   write_output_file(dir, "report.md", reference_report_markdown(run, survey));
+  write_output_file(dir, "report.html", reference_report_html(run, survey, assets));
 }
 
 }  // namespace attcal::trial

@@ -19,3 +19,7 @@ endfunction()
 attcal_browser_test(demo_report)
 # A trial longer than the display buckets: 2000 s at 5 Hz, drawn as min/max per bucket.
 attcal_browser_test(long_trial_report --simulate ${CMAKE_CURRENT_SOURCE_DIR}/long_trial.toml --expect-reduced)
+# A comparison with another sensor on the real logs (tests/reference): the Palmer's Seapath 200
+# against its Seapath 330 (three angles), and a gyrocompass against a Seapath (heading only).
+attcal_browser_test(reference_report --survey ${PROJECT_BINARY_DIR}/tests/reference/surveys/nbp1406_s200_vs_s330.toml)
+attcal_browser_test(reference_heading_report --survey ${PROJECT_BINARY_DIR}/tests/reference/surveys/skq_gyro1_vs_seapath.toml)

@@ -16,7 +16,9 @@
 // node report_test.cjs --attcal EXE --node-modules DIR --chromium EXE --out DIR --screenshot PNG
 //                      [--survey SURVEY.toml] [--simulate SCENARIO.toml] [--expect-reduced]
 // Without --survey and --simulate it runs `attcal demo`; with --simulate it first simulates the
-// scenario into OUT/trial and runs its survey.
+// scenario into OUT/trial and runs its survey. A survey with [reference] (the sensor against
+// another attitude source) gives the reference page: its charts are those of the compared angles,
+// its tables those of summary.json's reference comparison.
 'use strict';
 
 const fs = require('fs');
@@ -48,7 +50,7 @@ function check(ok, what) {
 
 // What report.html must draw: chart id -> series (beyond x), which of them must show in their
 // own colour (indices into uPlot's series), and whether the +-1 sigma band is shaded.
-const expectedCharts = {
+const fieldCheckCharts = {
   'attitude-heading': { series: 2, coloured: [1, 2] },
   'attitude-pitch': { series: 2, coloured: [1, 2] },
   'attitude-roll': { series: 2, coloured: [1, 2] },
@@ -67,8 +69,21 @@ const expectedCharts = {
   'bins-roll': { series: 3, coloured: [1, 2, 3] },
   'bins-pitch': { series: 3, coloured: [1, 2, 3] },
 };
-const timeCharts = ['attitude-heading', 'attitude-pitch', 'attitude-roll', 'difference-heading', 'difference-pitch',
+const fieldCheckTimeCharts = ['attitude-heading', 'attitude-pitch', 'attitude-roll', 'difference-heading', 'difference-pitch',
   'difference-roll', 'precision'];
+
+// The reference page: per compared angle its attitude (reference and sensor), its difference with
+// the mean, its histogram; the cross-correlation where pitch or roll is compared.
+function referenceCharts(summary) {
+  const charts = {};
+  for (const a of summary.angles.compared) {
+    charts['attitude-' + a] = { series: 2, coloured: [1, 2] };
+    charts['difference-' + a] = { series: 2, coloured: [1, 2] };
+    charts['histogram-' + a] = { series: 2, coloured: [1, 2] };
+  }
+  if (summary.angles.compared.some((a) => a !== 'heading')) charts['cross-correlation'] = { series: 1, coloured: [1] };
+  return charts;
+}
 
 function run(command, commandArgs) {
   execFileSync(command, commandArgs, { stdio: ['ignore', 'ignore', 'inherit'] });
@@ -163,6 +178,32 @@ function requiredPointers(summary) {
   return p;
 }
 
+function referencePointers(summary) {
+  const p = [];
+  for (const a of summary.angles.compared) {
+    for (const s of ['n', 'mean', 'std', 'min', 'max', 'rmse']) p.push(`/sensor_minus_reference_arcsec/${a}/${s}`);
+    p.push(`/correction_arcsec/${a}`, `/nominal_pass/${a}`);
+    for (const s of ['random', 'combined', 'ci95/0', 'ci95/1']) p.push(`/correction_uncertainty_arcsec/${a}/${s}`);
+    if (summary.diagnostics.misalignment.ok) p.push(`/misalignment_arcsec/${a}/estimate`, `/misalignment_arcsec/${a}/sd`);
+  }
+  if (summary.diagnostics.latency.ok) p.push('/latency_s/estimate', '/latency_s/sd');
+  const escaped = (k) => k.replace(/~/g, '~0').replace(/\//g, '~1');
+  for (const k of ['reference', 'compared']) p.push(`/epochs/${k}`);
+  for (const reason of Object.keys(summary.epochs.rejected)) p.push('/epochs/rejected/' + escaped(reason));
+  for (const base of ['/sensor_lines', '/reference_lines']) {
+    const l = resolve(summary, base);
+    p.push(base + '/read', base + '/used');
+    for (const reason of Object.keys(l.rejected)) p.push(base + '/rejected/' + escaped(reason));
+  }
+  summary.clocks.forEach((c, i) => {
+    for (const type of Object.keys(c.sentences)) {
+      for (const k of ['compared', 'consistent']) p.push(`/clocks/${i}/sentences/${type}/${k}`);
+    }
+    for (const reason of Object.keys(c.untrusted)) p.push(`/clocks/${i}/untrusted/${escaped(reason)}/count`);
+  });
+  return p;
+}
+
 function deepEqual(a, b) {
   if (a === b) return true;
   if (typeof a !== 'object' || typeof b !== 'object' || a === null || b === null) return false;
@@ -174,6 +215,11 @@ function deepEqual(a, b) {
 async function main() {
   const outputs = runAttcal();
   const summary = JSON.parse(fs.readFileSync(path.join(outputs, 'summary.json'), 'utf8'));
+  const reference = summary.compared_with === 'reference';
+  const expectedCharts = reference ? referenceCharts(summary) : fieldCheckCharts;
+  const timeCharts = reference ? Object.keys(expectedCharts).filter((id) => /^(attitude|difference)-/.test(id)) : fieldCheckTimeCharts;
+  const differenceKey = reference ? 'sensor_minus_reference_arcsec' : 'sensor_minus_gnss_arcsec';
+  const compared = reference ? summary.angles.compared : ['heading', 'pitch', 'roll'];
   const page_file = path.join(outputs, 'report.html');
   const size = fs.statSync(page_file).size;
 
@@ -245,19 +291,19 @@ async function main() {
     // The page's data: the summary it embeds, histograms over every epoch, extremes kept.
     const data = await page.evaluate(() => JSON.parse(document.getElementById('attcal-data').textContent));
     check(deepEqual(data.summary, summary), 'the summary embedded in the page differs from summary.json');
-    for (const a of ['heading', 'pitch', 'roll']) {
-      const n = summary.sensor_minus_gnss_arcsec[a].n;
+    for (const a of compared) {
+      const n = summary[differenceKey][a].n;
       const counted = data.histograms[a].counts.reduce((s, c) => s + c, 0);
       check(counted === n, `histogram ${a}: counts sum to ${counted}, summary.json n = ${n}`);
       const shown = data.differences[a].filter((v) => v != null);
       const lo = Math.min(...shown), hi = Math.max(...shown);
-      const s = summary.sensor_minus_gnss_arcsec[a];
+      const s = summary[differenceKey][a];
       check(Math.abs(lo - s.min) <= 0.0006 && Math.abs(hi - s.max) <= 0.0006,
         `differences ${a}: drawn range [${lo}, ${hi}], summary.json [${s.min}, ${s.max}]`);
     }
     const gaps = (x, ys) => x.filter((_, i) => ys.every((y) => y[i] == null)).length;
     const d = data.differences;
-    const points = d.x.length - gaps(d.x, [d.heading, d.pitch, d.roll, d.sigma_heading, d.sigma_pitch, d.sigma_roll]);
+    const points = d.x.length - gaps(d.x, [d.heading, d.pitch, d.roll, d.sigma_heading, d.sigma_pitch, d.sigma_roll].filter((y) => y));
     check(d.epochs === summary.epochs.compared, `differences: ${d.epochs} epochs given, ${summary.epochs.compared} compared`);
     if (args['expect-reduced']) {
       check(d.reduced && points <= 2 * data.display_buckets,
@@ -265,11 +311,13 @@ async function main() {
     } else {
       check(!d.reduced && points === d.epochs, `differences: ${points} points drawn for ${d.epochs} epochs`);
     }
-    const track = drawn.track;
-    const trackPoints = data.track.lat.filter((v, i) => v != null && data.track.lon[i] != null).length;
-    check(track && track.drawnPoints === trackPoints && trackPoints > 0, `track: ${track && track.drawnPoints} of ${trackPoints} points drawn`);
-    const antennas = await page.locator('#geometry circle.antenna').count();
-    check(antennas === summary.position_lines.length, `geometry: ${antennas} antennas drawn, ${summary.position_lines.length} position files`);
+    if (!reference) {
+      const track = drawn.track;
+      const trackPoints = data.track.lat.filter((v, i) => v != null && data.track.lon[i] != null).length;
+      check(track && track.drawnPoints === trackPoints && trackPoints > 0, `track: ${track && track.drawnPoints} of ${trackPoints} points drawn`);
+      const antennas = await page.locator('#geometry circle.antenna').count();
+      check(antennas === summary.position_lines.length, `geometry: ${antennas} antennas drawn, ${summary.position_lines.length} position files`);
+    }
 
     // Tables: every number shown is its summary.json number; the required ones are all there.
     const cells = await page.$$eval('[data-summary]', (els) => els.map((e) => ({ ptr: e.dataset.summary, unit: e.dataset.unit, text: e.textContent })));
@@ -291,7 +339,7 @@ async function main() {
           `table cell ${c.ptr} (${c.unit}): shown '${c.text}' = ${got}, summary.json ${want}`);
       }
     }
-    for (const p of requiredPointers(summary)) check(shown.has(p), `no table shows ${p}`);
+    for (const p of (reference ? referencePointers : requiredPointers)(summary)) check(shown.has(p), `no table shows ${p}`);
 
     // Zoom: dragging across one time chart narrows every time chart to the same span.
     const over = page.locator('#chart-attitude-heading .u-over');

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "attcal/io/survey.hpp"
+#include "attcal/report/report_assets.hpp"
 #include "attcal/trial/reference_run.hpp"
 
 namespace attcal::trial {
@@ -21,7 +22,11 @@ nlohmann::json reference_summary(const ReferenceRun& run);
 /// correction uncertainty, the logger clock, the accounting.
 std::string reference_report_markdown(const ReferenceRun& run, const io::Survey& survey);
 
-/// comparison.csv (reference_* columns), summary.json and report.md into `dir`.
-void write_reference_outputs(const ReferenceRun& run, const io::Survey& survey, const std::string& dir);
+/// report.html (report/reference_html.hpp); `assets` from report::read_report_assets.
+std::string reference_report_html(const ReferenceRun& run, const io::Survey& survey, const report::ReportAssets& assets);
+
+/// comparison.csv (reference_* columns), summary.json, report.md and report.html into `dir`.
+void write_reference_outputs(const ReferenceRun& run, const io::Survey& survey, const std::string& dir,
+                             const report::ReportAssets& assets);
 
 }  // namespace attcal::trial
