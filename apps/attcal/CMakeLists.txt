@@ -3,6 +3,8 @@ target_sources(attcal PRIVATE data_dir.cpp man_page.cpp)
 target_sources(attcal PRIVATE progress.cpp)
 target_sources(attcal PRIVATE plan_command.cpp)
 target_link_libraries(attcal PRIVATE attcal::plan)
+target_sources(attcal PRIVATE gnss_info_command.cpp spp_command.cpp)
+target_link_libraries(attcal PRIVATE attcal::gnss)
 target_link_libraries(attcal PRIVATE attcal::trial attcal::sim attcal::io CLI11::CLI11 attcal_build_flags)
 install(TARGETS attcal RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 

@@ -21,5 +21,7 @@ Runner add_correct_command(CLI::App& app);
 Runner add_simulate_command(CLI::App& app);
 Runner add_demo_command(CLI::App& app);
 Runner add_plan_command(CLI::App& app);
+Runner add_gnss_info_command(CLI::App& app);
+Runner add_spp_command(CLI::App& app);
 
 }  // namespace attcal::cli

@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
   add(&attcal::cli::add_simulate_command);
   add(&attcal::cli::add_demo_command);
   add(&attcal::cli::add_plan_command);
+  add(&attcal::cli::add_gnss_info_command);
+  add(&attcal::cli::add_spp_command);
 
   try {
     app.parse(argc, argv);

@@ -20,4 +20,7 @@ attcal_module(gnss
     signals.cpp
     atmosphere.cpp
     spp.cpp
+    # what the CLI shows and writes
+    obs_summary.cpp
+    pos_writer.cpp
   DEPS attcal::geodesy attcal::time attcal::core Eigen3::Eigen)

@@ -51,6 +51,7 @@ bool LineSource::next(std::string_view& line) {
   if (pos_ >= text_.size()) return false;
   const std::size_t end = eol == std::string_view::npos ? text_.size() : eol;
   line = text_.substr(pos_, end - pos_);
+  unterminated_ = eol == std::string_view::npos;
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
   pos_ = end == text_.size() ? end : end + 1;
   ++number_;

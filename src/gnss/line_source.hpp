@@ -26,6 +26,8 @@ class LineSource {
   void repeat() { repeat_ = true; }
   /// 1-based number of the line last returned.
   std::size_t number() const { return number_; }
+  /// The line last returned ended the text without a line end: a file cut short may have cut it.
+  bool unterminated() const { return unterminated_; }
 
  private:
   LineSource() = default;
@@ -38,6 +40,7 @@ class LineSource {
   std::vector<char> buffer_;
   bool eof_ = true;
   bool repeat_ = false;
+  bool unterminated_ = false;
   std::string_view last_;
   std::size_t number_ = 0;
 };

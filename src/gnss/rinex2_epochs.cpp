@@ -106,7 +106,7 @@ bool ObsReaderImpl::next_v2(ObsEpoch& epoch) {
     epoch.receiver_clock_offset_s = e.clock_s;
 
     if (e.flag >= 2 && e.flag <= 5) {
-      if (!read_event_records(epoch, e.count)) {
+      if (!read_event_records(epoch, e.count) || (e.count > 0 && lines_->unterminated())) {
         truncated(number);
         return false;
       }
@@ -159,6 +159,10 @@ bool ObsReaderImpl::next_v2(ObsEpoch& epoch) {
         continue;
       }
       epoch.satellites.push_back({sats[i], static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(ntypes), record_line});
+    }
+    if (lines_->unterminated()) {  // the last line may be cut: the epoch is not known whole
+      truncated(number);
+      return false;
     }
     deliver(epoch);
     return true;

@@ -100,7 +100,7 @@ bool ObsReaderImpl::next_v3(ObsEpoch& epoch) {
     epoch.receiver_clock_offset_s = e.clock_s;
 
     if (e.flag >= 2 && e.flag <= 5) {
-      if (!read_event_records(epoch, e.count)) {
+      if (!read_event_records(epoch, e.count) || (e.count > 0 && lines_->unterminated())) {
         truncated(number);
         return false;
       }
@@ -149,6 +149,10 @@ bool ObsReaderImpl::next_v3(ObsEpoch& epoch) {
       epoch.satellites.push_back({sat, static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(ntypes), record_line});
     }
     if (!complete) continue;
+    if (lines_->unterminated()) {  // the last line may be cut: the epoch is not known whole
+      truncated(number);
+      return false;
+    }
     deliver(epoch);
     return true;
   }

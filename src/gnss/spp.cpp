@@ -276,7 +276,8 @@ SppSolution SinglePointPositioning::solve(const ObsHeader& header, const ObsEpoc
       reject(SppUse::no_pseudorange);
       continue;
     }
-    const char band = rec.code[1];
+    // RINEX 3.00 and 3.01 wrote BeiDou B1I as band 1 ("C1I"); it is band 2 from 3.02 on.
+    const char band = sys == System::beidou && rec.code == "C1I" ? '2' : rec.code[1];
     const Ephemeris eph = store_.select(so.sat, band, epoch.time, &rec.no_ephemeris);
     if (!eph) {
       reject(SppUse::no_ephemeris);

@@ -52,6 +52,26 @@ attcal_cli_test(plan_unknown_key 2 "bad_plan_key.toml:30: unknown key 'step_deg'
 attcal_cli_test(plan_range 2 "bad_plan_range.toml:30: \\[plan\\].roll_amplitude_deg = 60.000000 is out of range" plan ${plan_data}/bad_plan_range.toml)
 attcal_cli_test(plan_bad_heading 2 "--heading" plan ${plan_data}/paper_plan.toml --heading 400)
 
+# gnss-info and spp on the real RINEX files (shared/data/gnss-real) and on a damaged file.
+set(gnss_real ${ATTCAL_SHARED_DIR}/data/gnss-real)
+set(gnss_bad ${PROJECT_SOURCE_DIR}/tests/gnss/data)
+attcal_cli_test(gnss_info_mosaic 0 "RINEX 3.04 observations.*receiver: SEPT MOSAIC-X5.*span: 2024-06-24T08:20:00.000 to 2024-06-24T08:25:00.000 GPST.*epochs: 301 with observations.*gaps: 0.*GPS: 12 satellites, 3506 records.*C1C 3505.*base.nav: GPS 13, GLONASS 19, Galileo 67, BeiDou 32, QZSS 3 ephemerides"
+                gnss-info ${gnss_real}/mosaic-x5-1m-static/base.obs ${gnss_real}/mosaic-x5-1m-static/base.nav)
+attcal_cli_test(gnss_info_geonet 0 "RINEX 2.10 observations.*TRIMBLE 5700.*interval: 30.000 s \\(header\\).*epochs: 120 with observations \\(0 after a power failure\\), 3 events"
+                gnss-info ${gnss_real}/geonet-0759-3040-3km/07590920.05o)
+attcal_cli_test(gnss_info_bad 0 "interval: 1.000 s \\(most frequent spacing\\).*gaps: 1.*08:20:01.000 to 2024-06-24T08:20:05.000.*slips flagged: 1 phase.*rejected: 1 malformed observation.*bad_epochs.obs:8: malformed observation: G07.*bad_epochs.obs:13: truncated last epoch"
+                gnss-info ${gnss_bad}/bad_epochs.obs)
+attcal_cli_test(spp_mosaic 0 "301 observation epochs: 301 solved .*wrote spp-base.pos"
+                spp ${gnss_real}/mosaic-x5-1m-static/base.obs ${gnss_real}/mosaic-x5-1m-static/base.nav --out spp-base.pos)
+attcal_cli_test(spp_geonet 0 "120 observation epochs: 115 solved .*5 without a solution; 3 event records.*no solution: 5 weak geometry"
+                spp ${gnss_real}/geonet-0759-3040-3km/07590920.05o ${gnss_real}/geonet-0759-3040-3km/07590920.05n --out spp-0759.pos)
+attcal_cli_test(spp_missing_nav 2 "no_such.nav: cannot open"
+                spp ${gnss_real}/mosaic-x5-1m-static/base.obs no_such.nav --out spp-x.pos)
+attcal_cli_test(spp_nav_as_obs 2 "base.nav:1: not an observation file"
+                spp ${gnss_real}/mosaic-x5-1m-static/base.nav ${gnss_real}/mosaic-x5-1m-static/base.nav --out spp-x.pos)
+attcal_cli_test(spp_bad_systems 2 "--systems: 'X' is not one of G R E C J I"
+                spp ${gnss_real}/mosaic-x5-1m-static/base.obs ${gnss_real}/mosaic-x5-1m-static/base.nav --systems GX --out spp-x.pos)
+
 # Version from one place; manual pages from the same definitions as --help.
 attcal_cli_test(version 0 "^attcal [0-9]+\\.[0-9]+\\.[0-9]+" --version)
 add_test(NAME cli.man_pages

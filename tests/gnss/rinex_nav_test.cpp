@@ -128,6 +128,29 @@ TEST(RinexNav2, GeonetGpsFilesReadCompletely) {
   EXPECT_DOUBLE_EQ(g.fit_interval_h, 4.0);  // blank: the 4 h default
 }
 
+TEST(RinexNav2, GlonassFile) {
+  // RINEX 2.11 GLONASS navigation ("G" file), R01 of the mosaic file written in that layout:
+  // I2,1X,I2.2,4(1X,I2),F5.1,3D19.12 and 3X,4D19.12.
+  const std::string text =
+      header_line("     2.11           G: GLONASS NAV DATA", "RINEX VERSION / TYPE") +
+      header_line("", "END OF HEADER") +
+      " 1 24  6 24  8 15  0.0 8.934084326029D-05 9.094947017729D-13 1.152000000000D+05\n"
+      "   -1.373688769531D+04-1.554378509521D+00 9.313225746155D-10 0.000000000000D+00\n"
+      "   -3.309238281250D+03-2.458472251892D+00 1.862645149231D-09 1.000000000000D+00\n"
+      "    2.124241259766D+04-1.386628150940D+00-1.862645149231D-09 0.000000000000D+00\n";
+  const NavData nav = parse_rinex_nav(text, "r.24g");
+  ASSERT_EQ(nav.glonass.size(), 1u);
+  EXPECT_TRUE(nav.kepler.empty());
+  EXPECT_EQ(nav.report.rejected.total(), 0u);
+  const GlonassEphemeris& g = nav.glonass[0];
+  EXPECT_EQ(to_string(g.sat), "R01");
+  EXPECT_EQ(format_iso(g.toe, 0), "2024-06-24T08:15:18");  // UTC + 18 s
+  EXPECT_DOUBLE_EQ(g.minus_tau_n, 8.934084326029e-05);
+  EXPECT_DOUBLE_EQ(g.position_m.z(), 2.124241259766e+04 * 1e3);
+  EXPECT_DOUBLE_EQ(g.acceleration_mps2.x(), 9.313225746155e-10 * 1e3);
+  EXPECT_EQ(g.frequency_number, 1);
+}
+
 std::string nav3_header() {
   return header_line("     3.04           N: GNSS NAV DATA    M: MIXED", "RINEX VERSION / TYPE") +
          header_line("", "END OF HEADER");

@@ -160,6 +160,19 @@ TEST(RinexObs3, MalformedRecordsAreSkippedCountedAndNamed) {
   EXPECT_EQ(rep.messages[0], "bad.obs:9: malformed observation: G07: value '2000x000.000' at column 4");
 }
 
+TEST(RinexObs3, LastLineWithoutLineEndIsACutEpoch) {
+  // A file cut in the middle of its last line: "G05  20000000.1" reads like a short record,
+  // but without its line end the epoch cannot be known whole.
+  const std::string good = "G05" + obs_field(20000000.0) + "\n";
+  const std::string text = header_v3() + epoch_line_v3(2024, 6, 24, 8, 20, 0, 0, 1) + good +
+                           epoch_line_v3(2024, 6, 24, 8, 20, 1, 0, 1) + "G05  20000000.1";
+  RinexObsReader r(text, "cut.obs");
+  const auto epochs = read_all(r);
+  ASSERT_EQ(epochs.size(), 1u);
+  EXPECT_TRUE(r.stats().truncated_last_epoch);
+  EXPECT_EQ(r.stats().report.rejected.reasons().at("truncated last epoch").examples.at(0), 9u);
+}
+
 TEST(RinexObs3, HeaderErrorsNameFileAndLine) {
   auto message = [](const std::string& text) {
     try {

@@ -28,7 +28,8 @@
 ///                                    record is skipped, the epoch kept)
 ///   "line outside an epoch"         (a data line where an epoch line is due)
 ///   "blank line"
-///   "truncated last epoch"          (the file ends inside an epoch: the epoch is dropped)
+///   "truncated last epoch"          (the file ends inside an epoch, or its last line has no
+///                                    line end and may be cut: the epoch is dropped)
 ///   "malformed header record in data" (an event's header record that cannot be read)
 
 #include <memory>
