@@ -8,7 +8,7 @@ foreach(pair nbp1406_s200_vs_s330 nbp1406_gyro_vs_s200 nbp1406_gyro_vs_s330 skq_
   configure_file(surveys/${pair}.toml.in ${reference_surveys}/${pair}.toml @ONLY)
 endforeach()
 
-attcal_test(reference_test SOURCES reference_run_test.cpp LIBS attcal::trial)
+attcal_test(reference_test SOURCES reference_run_test.cpp reference_synthetic_test.cpp LIBS attcal::trial)
 target_compile_definitions(reference_test PRIVATE ATTCAL_REFERENCE_SURVEYS="${reference_surveys}")
 
 # attcal run on a survey with [reference]: the report on stdout, the files written.
