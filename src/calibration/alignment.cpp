@@ -129,6 +129,7 @@ Alignment SensorAligner::finish() {
 Alignment align(std::span<const Time> gnss_epochs, std::span<const attitude::AttitudeSample> sensor,
                 const AlignOptions& options) {
   SensorAligner aligner(options);
+  aligner.reserve(gnss_epochs.size());
   for (const Time& t : gnss_epochs) aligner.add_epoch(t);
   for (const attitude::AttitudeSample& s : sensor) aligner.push(s);
   return aligner.finish();

@@ -31,14 +31,29 @@ Eigen::Vector3d residual(const AlignedSample& s, const attitude::MarineAttitude&
   return {wrap_pi(s.heading_rad - p.heading_rad), s.pitch_rad - p.pitch_rad, s.roll_rad - p.roll_rad};
 }
 
-// d predicted angles / d delta at R_hat (3x3, columns delta_x, delta_y, delta_z).
-Eigen::Matrix3d prediction_jacobian(const Eigen::Matrix3d& r_hat, const Eigen::Matrix3d& r_g) {
-  Eigen::Matrix3d j;
+// exp([+-kStep e_c]x) R_hat for c = x, y, z: the perturbed estimates of the central differences,
+// formed once per linearisation (the product with each epoch's R_g then is what it was).
+struct Perturbed {
+  Eigen::Matrix3d plus[3], minus[3];
+};
+
+Perturbed perturbed(const Eigen::Matrix3d& r_hat) {
+  Perturbed p;
   for (int c = 0; c < 3; ++c) {
     Eigen::Vector3d e = Eigen::Vector3d::Zero();
     e[c] = kStep;
-    const attitude::MarineAttitude plus = attitude::to_marine(attitude::paper_angles_from_rotation(so3_exp(e) * r_hat * r_g));
-    const attitude::MarineAttitude minus = attitude::to_marine(attitude::paper_angles_from_rotation(so3_exp(-e) * r_hat * r_g));
+    p.plus[c] = so3_exp(e) * r_hat;
+    p.minus[c] = so3_exp(-e) * r_hat;
+  }
+  return p;
+}
+
+// d predicted angles / d delta at R_hat (3x3, columns delta_x, delta_y, delta_z).
+Eigen::Matrix3d prediction_jacobian(const Perturbed& r_hat, const Eigen::Matrix3d& r_g) {
+  Eigen::Matrix3d j;
+  for (int c = 0; c < 3; ++c) {
+    const attitude::MarineAttitude plus = attitude::to_marine(attitude::paper_angles_from_rotation(r_hat.plus[c] * r_g));
+    const attitude::MarineAttitude minus = attitude::to_marine(attitude::paper_angles_from_rotation(r_hat.minus[c] * r_g));
     j.col(c) = Eigen::Vector3d(wrap_pi(plus.heading_rad - minus.heading_rad), plus.pitch_rad - minus.pitch_rad,
                                plus.roll_rad - minus.roll_rad) /
                (2.0 * kStep);
@@ -99,9 +114,10 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   auto linearise = [&] {
     Eigen::Vector3d ss = Eigen::Vector3d::Zero();
     Eigen::Vector3d count = Eigen::Vector3d::Zero();
+    const Perturbed around = perturbed(r_hat);
     for (std::size_t k = 0; k < n; ++k) {
       r[k] = residual(epochs[k].s, attitude::to_marine(attitude::paper_angles_from_rotation(r_hat * epochs[k].r_g)));
-      jac[k] = prediction_jacobian(r_hat, epochs[k].r_g);
+      jac[k] = prediction_jacobian(around, epochs[k].r_g);
       for (int a = 0; a < 3; ++a) {
         if (std::isnan(r[k][a])) continue;
         ss[a] += r[k][a] * r[k][a];
@@ -181,13 +197,15 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   est.sd_rad = est.covariance_rad2.diagonal().cwiseSqrt();
 
   // Explained spread over the same epochs.
+  std::vector<attitude::MarineAttitude> gnss_angles(n);
+  for (std::size_t k = 0; k < n; ++k) gnss_angles[k] = attitude::to_marine(attitude::paper_angles_from_rotation(epochs[k].r_g));
   for (int a = 0; a < 3; ++a) {
     double mb = 0.0, ma = 0.0;
     std::size_t count = 0;
     std::vector<double> before, after;
     for (std::size_t k = 0; k < n; ++k) {
       if (std::isnan(r[k][a])) continue;
-      const attitude::MarineAttitude gk = attitude::to_marine(attitude::paper_angles_from_rotation(epochs[k].r_g));
+      const attitude::MarineAttitude& gk = gnss_angles[k];
       const AlignedSample& sk = epochs[k].s;
       const double d = a == 0 ? wrap_pi(sk.heading_rad - gk.heading_rad) : a == 1 ? sk.pitch_rad - gk.pitch_rad : sk.roll_rad - gk.roll_rad;
       before.push_back(d);

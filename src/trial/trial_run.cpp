@@ -9,6 +9,7 @@
 #include "attcal/trial/epoch_observations.hpp"
 #include "trial_steps.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <future>
 
@@ -82,6 +83,8 @@ void complete_comparison(TrialRun& run, std::span<const attitude::AttitudeSample
                          const io::SoundingsSection& soundings) {
   std::vector<const attitude::EpochAttitude*> solved;
   calibration::GnssSeries series;
+  series.time.reserve(alignment.at_epoch.size());
+  series.attitude.reserve(alignment.at_epoch.size());
   for (const attitude::EpochAttitude& e : run.attitude.epochs) {
     if (!e.solved) continue;
     solved.push_back(&e);
@@ -91,12 +94,14 @@ void complete_comparison(TrialRun& run, std::span<const attitude::AttitudeSample
   calibration::ComparisonAccumulator acc({arcsec_to_rad(options.nominal_heading_arcsec),
                                           arcsec_to_rad(options.nominal_pitch_arcsec),
                                           arcsec_to_rad(options.nominal_roll_arcsec)});
+  acc.reserve(static_cast<std::size_t>(std::count_if(alignment.at_epoch.begin(), alignment.at_epoch.end(),
+                                                      [](const auto& a) { return a.has_value(); })));
   for (std::size_t i = 0; i < solved.size(); ++i) {
     const Eigen::Vector3d sd = solved[i]->sd_rad();
     acc.add(solved[i]->attitude, {sd[0], sd[1], sd[2]}, alignment.at_epoch[i]);
   }
   run.comparison = acc.result();
-  run.differences = acc.differences();
+  run.differences = acc.take_differences();
 
   run.epochs = epoch_account(run.attitude);
   run.epochs.compared = run.differences.size();

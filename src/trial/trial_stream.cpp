@@ -38,6 +38,7 @@ struct TimesGoBack {};
 template <typename Item, typename Log>
 struct Chunk {
   std::vector<Item> items;
+  std::uint64_t bytes = 0;  // of the file, read by the end of this chunk
   std::optional<Log> log;
 };
 
@@ -62,8 +63,15 @@ class Reader {
       if (chunk_.log) return nullptr;
       if (!channel_.take(chunk_)) return nullptr;  // cancelled
       index_ = 0;
+      items_taken_ += chunk_.items.size();
     }
     return &chunk_.items[index_++];
+  }
+  // How many items a file of `file_bytes` bytes holds, from those read so far (0 before any).
+  std::size_t estimate_items(std::uint64_t file_bytes) const {
+    if (chunk_.bytes == 0) return 0;
+    return static_cast<std::size_t>(static_cast<double>(items_taken_) * static_cast<double>(file_bytes) /
+                                    static_cast<double>(chunk_.bytes));
   }
   // After next() returned nullptr.
   Log& log() { return *chunk_.log; }
@@ -77,7 +85,8 @@ class Reader {
         Chunk<Item, Log> c;
         c.items.reserve(kLinesPerChunk);
         const bool more = stream.read(c.items, kLinesPerChunk);
-        bytes_.store(stream.bytes_consumed(), std::memory_order_relaxed);
+        c.bytes = stream.bytes_consumed();
+        bytes_.store(c.bytes, std::memory_order_relaxed);
         if (!more) c.log = stream.finish();
         const bool last = c.log.has_value();
         if (!channel_.put(std::move(c)) || last) break;
@@ -91,6 +100,7 @@ class Reader {
   detail::Channel<Chunk<Item, Log>> channel_;
   Chunk<Item, Log> chunk_;
   std::size_t index_ = 0;
+  std::size_t items_taken_ = 0;
   std::atomic<std::uint64_t> bytes_{0};
   std::thread thread_;
 };
@@ -206,6 +216,8 @@ class StreamedRun {
 
     const io::PositionReadOptions read = position_read_options(survey_.gnss);
     std::vector<std::unique_ptr<PositionReader>> antennas;
+    antenna1_bytes_ = survey_.antennas.empty() ? 0 : file_size_or_zero(survey_.antennas.front().positions);
+    if (with_sensor_) sensor_bytes_ = file_size_or_zero(survey_.sensor->file);
     for (const io::SurveyAntenna& a : survey_.antennas) {
       bytes_total_ += file_size_or_zero(a.positions);
       const std::string path = a.positions;
@@ -214,7 +226,7 @@ class StreamedRun {
         return io::PositionStream(path, format, read);
       }));
     }
-    if (with_sensor_) bytes_total_ += file_size_or_zero(survey_.sensor->file);
+    bytes_total_ += sensor_bytes_;
     antennas_ = &antennas;
     SolverPool pool(threads, settings);
     pool_ = &pool;
@@ -331,6 +343,11 @@ class StreamedRun {
     std::shared_ptr<EpochBlock> b = std::move(in_flight_.front());
     in_flight_.pop_front();
     b->solved.get_future().get();
+    if (attitude_.epochs.empty()) {
+      // Room for every epoch at once (one per record of antenna 1, give or take): growing by
+      // doubling would hold both copies for a moment.
+      attitude_.epochs.reserve(reserve_for((*antennas_)[0]->estimate_items(antenna1_bytes_)));
+    }
     for (std::size_t i = 0; i < b->epochs.size(); ++i) {
       attitude::EpochAttitude& e = b->epochs[i];
       if (with_sensor_ && e.solved) {
@@ -351,7 +368,10 @@ class StreamedRun {
 
   Time shifted(const attitude::AttitudeSample& s) const { return s.time.plus_seconds(-latency_s_); }
 
+  static std::size_t reserve_for(std::size_t estimate) { return estimate + estimate / 32 + 1024; }
+
   void push_sample(const attitude::AttitudeSample& s) {
+    if (samples_.empty()) samples_.reserve(reserve_for(sensor_->estimate_items(sensor_bytes_)));
     aligner_->push(s);
     samples_.push_back(s);
     settle_ready();
@@ -389,6 +409,7 @@ class StreamedRun {
   io::PositionQuality min_quality_ = io::PositionQuality::fixed;
   double latency_s_ = 0.0;
   std::uint64_t bytes_total_ = 0;
+  std::uint64_t antenna1_bytes_ = 0, sensor_bytes_ = 0;
 
   std::vector<std::unique_ptr<PositionReader>>* antennas_ = nullptr;
   SolverPool* pool_ = nullptr;

@@ -116,6 +116,9 @@ class SensorAligner {
   /// scale than what came before.
   void push(const attitude::AttitudeSample& sample);
 
+  /// Room for `epochs` epochs in the result (no effect on it).
+  void reserve(std::size_t epochs) { result_.at_epoch.reserve(epochs); }
+
   /// Epochs registered and still waiting for a later sensor sample.
   std::size_t pending() const { return pending_.size(); }
 

@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "attcal/attitude/conventions.hpp"
@@ -104,6 +105,10 @@ class ComparisonAccumulator {
 
   /// The compared epochs, in the order added (those with a sensor sample).
   const std::vector<EpochDifference>& differences() const { return differences_; }
+  /// The same, moved out (the statistics stay).
+  std::vector<EpochDifference> take_differences() { return std::move(differences_); }
+  /// Room for `epochs` compared epochs.
+  void reserve(std::size_t epochs) { differences_.reserve(epochs); }
 
   /// Tables 2 and 3 over everything added so far.
   Comparison result() const;

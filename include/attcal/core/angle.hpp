@@ -20,12 +20,14 @@ constexpr double rad_to_arcsec(double rad) { return rad * kArcsecPerRad; }
 
 /// Wraps an angle (radians) into (-pi, pi].
 inline double wrap_pi(double rad) {
+  if (rad > -kPi && rad <= kPi) return rad;   // what remainder gives for these, without its cost
   double a = std::remainder(rad, 2.0 * kPi);  // [-pi, pi]
   return a == -kPi ? kPi : a;
 }
 
 /// Wraps an angle (radians) into [0, 2 pi).
 inline double wrap_two_pi(double rad) {
+  if (rad >= 0.0 && rad < 2.0 * kPi) return rad;  // what fmod gives for these
   double a = std::fmod(rad, 2.0 * kPi);
   if (a < 0.0) a += 2.0 * kPi;
   return a >= 2.0 * kPi ? 0.0 : a;

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+// Cost of bringing the sensor to the GNSS epochs: one interpolation (alignment.hpp: heading the
+// short way round, pitch and roll linear) per sample, and the streaming aligner fed a 33 Hz
+// sensor and 10 Hz epochs merged by time as a streamed run feeds it (items/s = sensor samples/s).
+// The sensor follows a slow roll/pitch/yaw motion; stamps 30 ms apart, epochs 100 ms apart.
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "attcal/attitude/sample.hpp"
+#include "attcal/calibration/alignment.hpp"
+#include "attcal/core/angle.hpp"
+
+namespace attcal::calibration {
+namespace {
+
+constexpr std::int64_t kSensorStepNs = 30'000'000;  // 33 Hz, as logged
+constexpr std::int64_t kEpochStepNs = 100'000'000;   // 10 Hz
+constexpr int kSamples = 300'000;                    // 2.5 h of sensor
+
+std::vector<attitude::AttitudeSample> sensor() {
+  std::vector<attitude::AttitudeSample> s(kSamples);
+  for (int i = 0; i < kSamples; ++i) {
+    const double t = i * 0.03;
+    s[i].time = Time(1'542'695'418'011'000'000 + i * kSensorStepNs, TimeScale::gpst);
+    s[i].heading_rad = wrap_two_pi(deg_to_rad(359.0 + 5.0 * std::sin(0.05 * t)));  // across north
+    s[i].pitch_rad = deg_to_rad(1.2 * std::sin(1.3 * t));
+    s[i].roll_rad = deg_to_rad(2.5 * std::sin(0.7 * t));
+    s[i].line = static_cast<std::size_t>(i) + 1;
+  }
+  return s;
+}
+
+void BM_InterpolatePerSample(benchmark::State& state) {
+  const std::vector<attitude::AttitudeSample> s = sensor();
+  double sink = 0.0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const attitude::AttitudeSample& a = s[i];
+    const attitude::AttitudeSample& b = s[i + 1];
+    const AlignedSample x = interpolate(a, b, a.time.plus_seconds(0.011));
+    sink += x.heading_rad + x.pitch_rad + x.roll_rad;
+    i = (i + 2 < s.size()) ? i + 1 : 0;
+  }
+  benchmark::DoNotOptimize(sink);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_InterpolatePerSample);
+
+void BM_StreamingAlignerPerSample(benchmark::State& state) {
+  const std::vector<attitude::AttitudeSample> s = sensor();
+  std::size_t aligned = 0;
+  for (auto _ : state) {
+    SensorAligner aligner(AlignOptions{});
+    Time epoch(s.front().time.ns() + 5'000'000, TimeScale::gpst);
+    for (const attitude::AttitudeSample& x : s) {
+      while (earlier(epoch, x.time)) {
+        aligner.add_epoch(epoch);
+        epoch = Time(epoch.ns() + kEpochStepNs, TimeScale::gpst);
+      }
+      aligner.push(x);
+    }
+    const Alignment a = aligner.finish();
+    aligned += a.at_epoch.size();
+  }
+  benchmark::DoNotOptimize(aligned);
+  state.SetItemsProcessed(state.iterations() * kSamples);
+}
+BENCHMARK(BM_StreamingAlignerPerSample)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace attcal::calibration
