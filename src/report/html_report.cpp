@@ -90,7 +90,9 @@ nlohmann::json page_data(const HtmlReportInput& in) {
 }
 
 std::string span_text(const DataSpan& s) {
-  if (s.count == 0) return "<td class=\"num\">0</td><td>&ndash;</td><td>&ndash;</td><td class=\"num\">&ndash;</td>";
+  if (s.count == 0 || !s.timed) {
+    return fmt::format("<td class=\"num\">{}</td><td>&ndash;</td><td>&ndash;</td><td class=\"num\">&ndash;</td>", s.count);
+  }
   return fmt::format("<td class=\"num\">{}</td><td class=\"time\">{}</td><td class=\"time\">{}</td><td class=\"num\">"
                      "{:.1f} s</td>",
                      s.count, html::time_text(s.first), html::time_text(s.last), seconds_between(s.last, s.first));

@@ -18,6 +18,7 @@
 #include "attcal/sim/simulate.hpp"
 #include "attcal/trial/outputs.hpp"
 #include "attcal/trial/trial_run.hpp"
+#include "attcal/trial/trial_stream.hpp"
 
 namespace attcal {
 namespace {
@@ -31,6 +32,13 @@ std::size_t occurrences(const std::string& text, const std::string& what) {
 }
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+// A time as the page's span table writes it.
+std::string html_time(const Time& t) {
+  std::string iso = format_iso(t, 3);
+  iso[10] = ' ';
+  return iso + " GPST";
+}
 
 class HtmlReport : public ::testing::Test {
  protected:
@@ -98,6 +106,26 @@ TEST_F(HtmlReport, OnePageWhoseDataIsTheSummary) {
                          "cross-correlation", "bins-heading", "bins-turn_rate", "bins-speed", "bins-roll", "bins-pitch"}) {
     EXPECT_EQ(occurrences(page, std::string("id=\"chart-") + id + "\""), 1u) << id;
   }
+}
+
+nlohmann::json page_data(const std::string& page) {
+  const std::string open = "<script type=\"application/json\" id=\"attcal-data\">";
+  const std::size_t begin = page.find(open) + open.size();
+  return nlohmann::json::parse(page.substr(begin, page.find("</script>", begin) - begin));
+}
+
+TEST_F(HtmlReport, AStreamedRunDrawsTheSameTrack) {
+  // The streamed run keeps the position logs without their records; the page reads antenna 1's
+  // positions again and must draw exactly the whole-file run's track.
+  const report::ReportAssets assets = report::read_report_assets(assets_dir_.string());
+  const std::string streamed = trial::trial_report_html(trial::stream_trial(survey_), survey_, assets);
+  const nlohmann::json whole = page_data(trial::trial_report_html(run_, survey_, assets))["track"];
+  const nlohmann::json track = page_data(streamed)["track"];
+  EXPECT_EQ(track, whole);
+  EXPECT_EQ(track["lat"].size(), run_.differences.size());
+  for (const nlohmann::json& v : track["lat"]) EXPECT_TRUE(v.is_number());
+  // Antenna 1's span is known again; the other antennas' records are counted.
+  EXPECT_NE(streamed.find(html_time(run_.attitude.positions.front().records.front().time)), std::string::npos);
 }
 
 TEST_F(HtmlReport, WrittenBesideTheOtherOutputs) {

@@ -41,6 +41,9 @@ struct DataSpan {
   std::string file;
   std::size_t count = 0;
   Time first, last;
+  /// false where the run kept the count but not the items (a streamed run keeps the logs'
+  /// accounting only): first and last are then unknown.
+  bool timed = true;
 };
 
 /// Antenna 1's geodetic position at one compared epoch, degrees (WGS84); NaN where it had no
