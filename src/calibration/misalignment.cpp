@@ -9,6 +9,7 @@
 
 #include "attcal/calibration/autocorrelation.hpp"
 #include "attcal/core/angle.hpp"
+#include "parallel_ranges.hpp"
 
 namespace attcal::calibration {
 namespace {
@@ -115,9 +116,13 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     Eigen::Vector3d ss = Eigen::Vector3d::Zero();
     Eigen::Vector3d count = Eigen::Vector3d::Zero();
     const Perturbed around = perturbed(r_hat);
+    detail::parallel_ranges(n, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k) {
+        r[k] = residual(epochs[k].s, attitude::to_marine(attitude::paper_angles_from_rotation(r_hat * epochs[k].r_g)));
+        jac[k] = prediction_jacobian(around, epochs[k].r_g);
+      }
+    });
     for (std::size_t k = 0; k < n; ++k) {
-      r[k] = residual(epochs[k].s, attitude::to_marine(attitude::paper_angles_from_rotation(r_hat * epochs[k].r_g)));
-      jac[k] = prediction_jacobian(around, epochs[k].r_g);
       for (int a = 0; a < 3; ++a) {
         if (std::isnan(r[k][a])) continue;
         ss[a] += r[k][a] * r[k][a];
