@@ -78,3 +78,9 @@ add_test(NAME cli.man_pages
          COMMAND ${CMAKE_COMMAND} -DATTCAL=$<TARGET_FILE:attcal> -DMAN_DIR=${PROJECT_BINARY_DIR}/man
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/man_pages.cmake)
 set_tests_properties(cli.man_pages PROPERTIES LABELS cli)
+
+# The progress line: only on a terminal, only for runs over about 2 s, never with --quiet.
+add_test(NAME cli.progress
+         COMMAND ${CMAKE_COMMAND} -DATTCAL=$<TARGET_FILE:attcal> -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/progress_trial.toml
+                 -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/progress.cmake)
+set_tests_properties(cli.progress PROPERTIES LABELS cli TIMEOUT 300)
