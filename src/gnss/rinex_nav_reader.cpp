@@ -24,6 +24,10 @@ using detail::trimmed;
 
 constexpr std::int64_t kNsPerWeek = 7 * Time::kNsPerDay;
 constexpr std::size_t kMaxValues = 3 + 4 * 7;
+// A Keplerian record's week (GPS, Galileo, QZSS and NavIC weeks since 1980, BeiDou's since 2006)
+// goes up to 9999 (the year 2171); its time of ephemeris lies in the week, s.
+constexpr double kMaxWeek = 9999.0;
+constexpr double kSecondsPerWeek = 604800.0;
 
 std::string_view label_of(std::string_view line) { return trim(column(line, 60, 20)); }
 
@@ -414,6 +418,14 @@ class NavParser {
         }
         if (idx < kMaxValues) r.v[idx] = x;
       }
+    }
+    // Week (field 21) and time of ephemeris (field 11) outside their ranges are no ephemeris:
+    // they would overflow the time, or walk it week by week to the epoch line's.
+    if (r.sat.system != System::glonass && r.sat.system != System::sbas &&
+        !(r.v[21] >= 0.0 && r.v[21] <= kMaxWeek && r.v[11] >= 0.0 && r.v[11] <= kSecondsPerWeek)) {
+      reject(r.line, "malformed navigation record",
+             to_string(r.sat) + ": week " + std::to_string(r.v[21]) + ", time of ephemeris " + std::to_string(r.v[11]) + " s");
+      return;
     }
     switch (r.sat.system) {
       case System::glonass: out_.glonass.push_back(glonass_from(r)); break;

@@ -202,5 +202,25 @@ TEST(RinexNav, HeaderErrors) {
   EXPECT_EQ(message("x\n"), "h.nav:1: not a RINEX file: the first line is not RINEX VERSION / TYPE");
 }
 
+// A week or a time of ephemeris out of range is a malformed record, not a time that overflows
+// (found by fuzzing: a week of 1 624 000 overflowed the nanoseconds of the toe).
+TEST(RinexNav3, WeekAndToeOutOfRangeAreMalformed) {
+  const std::string good = gps_record("2024 06 24 10 00 00 0.000000000000E+00 0.000000000000E+00 0.000000000000E+00");
+  const std::size_t orbit3 = good.find('\n', good.find('\n', good.find('\n') + 1) + 1) + 1;  // toe: field 0
+  const std::size_t orbit5 = good.find('\n', good.find('\n', orbit3) + 1) + 1;              // week: field 2
+  std::string huge_week = good;
+  huge_week.replace(orbit5 + 4 + 2 * 19, 19, " 1.624000000000E+06");
+  std::string negative_week = good;
+  negative_week.replace(orbit5 + 4 + 2 * 19, 19, "-1.000000000000E+00");
+  std::string huge_toe = good;
+  huge_toe.replace(orbit3 + 4, 19, " 1.000000000000E+12");
+  const NavData nav = parse_rinex_nav(nav3_header() + huge_week + negative_week + huge_toe, "range.nav");
+  EXPECT_TRUE(nav.kepler.empty());
+  EXPECT_EQ(nav.report.rejected.count("malformed navigation record"), 3u);
+  ASSERT_EQ(nav.report.messages.size(), 3u);
+  EXPECT_EQ(nav.report.messages[0].rfind("range.nav:3: malformed navigation record: G05: week 1624000.0", 0), 0u)
+      << nav.report.messages[0];
+}
+
 }  // namespace
 }  // namespace attcal::gnss
