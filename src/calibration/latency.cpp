@@ -5,6 +5,7 @@
 
 #include "attcal/calibration/autocorrelation.hpp"
 #include "attcal/core/error.hpp"
+#include "parallel_ranges.hpp"
 
 namespace attcal::calibration {
 namespace {
@@ -183,12 +184,17 @@ LatencyEstimate estimate_latency(const GnssSeries& series, std::span<const attit
     est.bias_rad = fit.bias_rad;
   }
 
+  // The shifts are independent re-alignments: two at a time.
   const auto half = static_cast<int>(std::llround(options.curve_half_width_s / options.curve_step_s));
-  for (int i = -half; i <= half; ++i) {
-    const double s = i * options.curve_step_s;
-    at.latency_s = configured.latency_s + s;
-    est.curve.push_back({s, pooled_correlation(series, align_series(series, sensor, at))});
-  }
+  est.curve.resize(static_cast<std::size_t>(2 * half + 1));
+  detail::parallel_ranges(est.curve.size(), [&](std::size_t begin, std::size_t end) {
+    AlignOptions shifted = configured;
+    for (std::size_t k = begin; k < end; ++k) {
+      const double s = (static_cast<int>(k) - half) * options.curve_step_s;
+      shifted.latency_s = configured.latency_s + s;
+      est.curve[k] = {s, pooled_correlation(series, align_series(series, sensor, shifted))};
+    }
+  }, 1);
   std::size_t best = est.curve.size();
   for (std::size_t i = 0; i < est.curve.size(); ++i) {
     if (std::isnan(est.curve[i].correlation)) continue;
