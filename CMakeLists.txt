@@ -11,6 +11,7 @@ option(ATTCAL_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(ATTCAL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(ATTCAL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(ATTCAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ATTCAL_FUZZ "Build the libFuzzer targets in fuzz/ (clang; the library instrumented, ASan and UBSan)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -39,4 +40,8 @@ endif()
 
 if(ATTCAL_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(ATTCAL_FUZZ)
+  add_subdirectory(fuzz)
 endif()

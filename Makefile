@@ -3,7 +3,7 @@
 PRESET ?= release
 BUILD_DIR := $(if $(filter release,$(PRESET)),build,build-$(PRESET))
 
-.PHONY: deps build demo test bench package package-check clean
+.PHONY: deps build demo test bench package package-check fuzz sanitize clean
 
 deps:
 	@scripts/install-deps.sh
@@ -29,5 +29,14 @@ package-check: build
 bench: build
 	bench/run.sh $(BUILD_DIR)
 
+# The test suite built with AddressSanitizer and UBSan (build-asan/).
+sanitize:
+	$(MAKE) test PRESET=asan
+
+# Every libFuzzer target for FUZZ_SECONDS, FUZZ_JOBS at a time (fuzz/README.md; clang, build-fuzz/).
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	fuzz/run.sh $(FUZZ_SECONDS)
+
 clean:
-	rm -rf build build-debug build-asan
+	rm -rf build build-debug build-asan build-fuzz

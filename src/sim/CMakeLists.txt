@@ -16,4 +16,4 @@ attcal_module(sim
     survey_writer.cpp
     simulate.cpp
   DEPS attcal::attitude attcal::geodesy attcal::time attcal::core Eigen3::Eigen
-  PRIVATE_DEPS tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS attcal::io tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)

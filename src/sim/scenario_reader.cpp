@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// read_scenario: the scenario TOML mapped onto Scenario, with every unknown key and wrong type
+// parse_scenario: the scenario TOML mapped onto Scenario, with every unknown key and wrong type
 // reported as "file:line: ...".
 #include <fmt/format.h>
 
@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "attcal/core/error.hpp"
+#include "attcal/io/text_file.hpp"
 #include "attcal/sim/scenario.hpp"
 
 namespace attcal::sim {
@@ -347,10 +348,10 @@ std::size_t line_of_message_key(const toml::table& root, std::string_view messag
 
 }  // namespace
 
-Scenario read_scenario(const std::string& path) {
+Scenario parse_scenario(std::string_view text, const std::string& path) {
   toml::table root_table;
   try {
-    root_table = toml::parse_file(path);
+    root_table = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw InputError(path, e.source().begin.line, std::string(e.description()));
   }
@@ -367,5 +368,7 @@ Scenario read_scenario(const std::string& path) {
   if (!sc.IsValid(&why)) throw InputError(path, line_of_message_key(root_table, why), why);
   return sc;
 }
+
+Scenario read_scenario(const std::string& path) { return parse_scenario(io::read_text_file(path), path); }
 
 }  // namespace attcal::sim

@@ -195,6 +195,9 @@ struct Scenario {
 /// "path: ..." when the value is a default).
 Scenario read_scenario(const std::string& path);
 
+/// As read_scenario, from the file's text held in memory; `path` names it in errors.
+Scenario parse_scenario(std::string_view text, const std::string& path);
+
 /// "pashr", "psxn", "tss1", "csv".
 std::string_view to_string(SensorFormat f);
 /// "euler", "tss".
