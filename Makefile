@@ -29,6 +29,12 @@ package-check: build
 bench: build
 	bench/run.sh $(BUILD_DIR)
 
+# attcal run on a simulated 24 h trial and on 2 h of it against the NumPy peer (bench/README.md);
+# the trials (700 MB) are simulated into $(BUILD_DIR)/bench-data once.
+.PHONY: bench-e2e
+bench-e2e: build
+	bench/e2e.sh $(BUILD_DIR)
+
 # The test suite built with AddressSanitizer and UBSan (build-asan/).
 sanitize:
 	$(MAKE) test PRESET=asan

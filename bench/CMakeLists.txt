@@ -13,5 +13,10 @@ attcal_benchmark(attitude_bench SOURCES attitude_bench.cpp LIBS attcal::attitude
 attcal_benchmark(sensor_bench SOURCES sensor_bench.cpp LIBS attcal::io)
 attcal_benchmark(io_bench SOURCES io_bench.cpp LIBS attcal::io)
 attcal_benchmark(alignment_bench SOURCES alignment_bench.cpp LIBS attcal::calibration)
+# Not a Google Benchmark: the phases of one streamed field check (bench/README.md).
+add_executable(trial_phases trial_phases.cpp)
+target_link_libraries(trial_phases PRIVATE attcal_build_flags attcal::trial)
+target_compile_definitions(trial_phases PRIVATE ATTCAL_REPORT_ASSETS_DIR="${PROJECT_BINARY_DIR}/apps/share/attcal/report")
+add_dependencies(trial_phases attcal_report_assets)
 attcal_benchmark(gnss_bench SOURCES gnss_bench.cpp LIBS attcal::gnss)
 target_compile_definitions(gnss_bench PRIVATE ATTCAL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

@@ -12,6 +12,7 @@ packages=(
   pkg-config dpkg-dev file
   rtklib  # rnx2rtkp: the peer solutions the gnss tests compare against
   chromium
+  python3-numpy python3-pymap3d  # bench/numpy_peer.py: the NumPy peer of bench/e2e.sh (not part of make test)
 )
 # Node.js and npm: the report's chart library (npm ci at build time) and the browser test's driver.
 # Debian's packages, unless a node and an npm are already on PATH (another distribution of them).
