@@ -44,6 +44,7 @@ attcal_test(io_sensor_test SOURCES io/sensor_vectors_test.cpp io/sensor_real_tes
             LIBS attcal::io)
 attcal_test(trial_test SOURCES trial/epoch_assembly_test.cpp trial/attitude_run_test.cpp
             LIBS attcal::trial)
+attcal_test(io_stream_test SOURCES io/stream_readers_test.cpp LIBS attcal::io GeographicLib::GeographicLib)
 attcal_test(trial_stream_test SOURCES trial/trial_stream_test.cpp trial/vessel_speed_test.cpp
             LIBS attcal::trial attcal::sim)
 attcal_test(sim_test SOURCES sim/scenario_test.cpp sim/determinism_test.cpp sim/geometry_test.cpp
