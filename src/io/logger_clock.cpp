@@ -138,7 +138,11 @@ LoggerClockCheck check_logger_clock(std::string_view text, const std::string& so
 }
 
 LoggerClockCheck read_logger_clock(const std::string& path, TimeScale logger_scale) {
-  return check_logger_clock(read_text_file(path), path, logger_scale);
+  ClockChecker checker(path, logger_scale);
+  FileLines lines(path);
+  std::string_view line;
+  while (lines.next(line)) checker.line(line, lines.number());
+  return checker.end();
 }
 
 }  // namespace attcal::io

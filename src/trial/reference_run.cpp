@@ -77,6 +77,17 @@ report::InputAccount input_account(std::string role, const io::SensorLog& log, c
   return a;
 }
 
+// A log read block by block (io::SensorStream): its samples, without the file's text in memory.
+io::SensorLog read_log(const std::string& path, const io::SensorReadOptions& options) {
+  io::SensorStream stream(path, options);
+  std::vector<attitude::AttitudeSample> samples;
+  while (stream.read(samples)) {
+  }
+  io::SensorLog log = stream.finish();
+  log.samples = std::move(samples);
+  return log;
+}
+
 }  // namespace
 
 std::string_view AngleCoverage::name(int angle) { return angle == 0 ? "heading" : angle == 1 ? "pitch" : "roll"; }
@@ -154,10 +165,10 @@ ReferenceRun run_reference(const io::Survey& survey) {
   if (!survey.reference) throw InputError(survey.path, 0, "no [reference] section: nothing to compare the sensor with");
   if (!survey.sensor) throw InputError(survey.path, 0, "no [sensor] section: nothing to compare");
   const io::SensorSection& ref = survey.reference->source;
-  io::SensorLog reference = io::read_sensor_log(ref.file, sensor_read_options(ref));
+  io::SensorLog reference = read_log(ref.file, sensor_read_options(ref));
   io::SensorReadOptions options = sensor_read_options(*survey.sensor);
   if (!options.has_date && !reference.samples.empty()) options.date_reference = reference.samples.front().time;
-  io::SensorLog sensor = io::read_sensor_log(survey.sensor->file, options);
+  io::SensorLog sensor = read_log(survey.sensor->file, options);
   ReferenceRun run = compare_with_reference(std::move(sensor), std::move(reference), *survey.sensor, ref);
 
   if (survey.sensor->format == io::SensorLogFormat::nmea) {

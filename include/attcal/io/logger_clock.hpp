@@ -76,7 +76,8 @@ struct LoggerClockCheck {
 /// Checks the logger-tagged NMEA text; `logger_scale` is the scale of the tags. `source` names it.
 LoggerClockCheck check_logger_clock(std::string_view text, const std::string& source, TimeScale logger_scale);
 
-/// Reads the file and checks it. Throws InputError when it cannot be read.
+/// Reads the file block by block (FileLines) and checks it. Throws InputError when it cannot be
+/// read.
 LoggerClockCheck read_logger_clock(const std::string& path, TimeScale logger_scale);
 
 }  // namespace attcal::io

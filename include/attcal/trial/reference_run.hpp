@@ -93,8 +93,9 @@ struct ReferenceRun {
 ReferenceRun compare_with_reference(io::SensorLog sensor, io::SensorLog reference, const io::SensorSection& sensor_options,
                                     const io::SensorSection& reference_options);
 
-/// Runs a survey with [reference] end to end: reads the reference's log, then the sensor's
-/// (time-of-day sentences on untagged lines without a [sensor] date take the day of the
+/// Runs a survey with [reference] end to end: reads the reference's log, then the sensor's, each
+/// block by block (io::SensorStream: memory holds their samples, not their text;
+/// time-of-day sentences on untagged lines without a [sensor] date take the day of the
 /// reference's first sample, within 12 h), compares them and checks the clocks. Throws
 /// InputError when the survey has no [reference] or an input cannot be read.
 ReferenceRun run_reference(const io::Survey& survey);
