@@ -28,6 +28,12 @@ constexpr std::size_t kMaxValues = 3 + 4 * 7;
 // goes up to 9999 (the year 2171); its time of ephemeris lies in the week, s.
 constexpr double kMaxWeek = 9999.0;
 constexpr double kSecondsPerWeek = 604800.0;
+// Orbits of navigation satellites lie between these radii (MEO 25 500 km to GEO 42 164 km; a
+// record outside holds no real orbit), m; their eccentricities are small (QZSS's 0.075 the
+// largest).
+constexpr double kMinOrbitRadiusM = 1.0e7;
+constexpr double kMaxOrbitRadiusM = 5.0e7;
+constexpr double kMaxEccentricity = 0.5;
 
 std::string_view label_of(std::string_view line) { return trim(column(line, 60, 20)); }
 
@@ -428,9 +434,28 @@ class NavParser {
       return;
     }
     switch (r.sat.system) {
-      case System::glonass: out_.glonass.push_back(glonass_from(r)); break;
+      case System::glonass: {
+        const GlonassEphemeris g = glonass_from(r);
+        const double radius = g.position_m.norm();
+        if (!(radius > kMinOrbitRadiusM && radius < kMaxOrbitRadiusM)) {
+          reject(r.line, "implausible ephemeris", to_string(r.sat) + ": orbit radius " + std::to_string(radius) + " m");
+          return;
+        }
+        out_.glonass.push_back(g);
+        break;
+      }
       case System::sbas: ++out_.sbas_records; break;
-      default: out_.kepler.push_back(kepler_from(r)); break;
+      default: {
+        const KeplerEphemeris k = kepler_from(r);
+        const double a = k.sqrt_a * k.sqrt_a;
+        if (!(a > kMinOrbitRadiusM && a < kMaxOrbitRadiusM) || !(k.e >= 0.0 && k.e < kMaxEccentricity)) {
+          reject(r.line, "implausible ephemeris",
+                 to_string(r.sat) + ": semi-major axis " + std::to_string(a) + " m, eccentricity " + std::to_string(k.e));
+          return;
+        }
+        out_.kepler.push_back(k);
+        break;
+      }
     }
   }
 

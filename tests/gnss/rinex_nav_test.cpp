@@ -158,32 +158,40 @@ std::string nav3_header() {
 
 std::string gps_record(const char* epoch_values) {
   std::string s = std::string("G05 ") + epoch_values + "\n";
-  for (int i = 0; i < 7; ++i) s += "     1.000000000000E+00 2.000000000000E+00 3.000000000000E+00 4.000000000000E+00\n";
+  // Every orbit line alike: the eccentricity (second field of line 2) 0.001 and sqrt(A) (its
+  // fourth) 5153.6 m^1/2, a GPS orbit.
+  for (int i = 0; i < 7; ++i) s += "     1.000000000000E+00 1.000000000000E-03 3.000000000000E+00 5.153600000000E+03\n";
   return s;
 }
 
 TEST(RinexNav3, MalformedRecordsAreSkippedAndNamed) {
   const std::string good = gps_record("2024 06 24 10 00 00-1.774230040610E-04-1.364242052659E-12 0.000000000000E+00");
   std::string bad_value = good;
-  bad_value.replace(bad_value.find("2.000000000000E+00"), 18, "2.0000000x0000E+00");
+  bad_value.replace(bad_value.find("1.000000000000E-03"), 18, "1.0000000x0000E-03");
+  std::string eccentric = good;  // e = 0.9 on the second orbit line: no navigation orbit
+  const std::size_t line2 = eccentric.find('\n', eccentric.find('\n') + 1) + 1;
+  eccentric.replace(eccentric.find("1.000000000000E-03", line2), 18, "9.000000000000E-01");
   const std::string text = nav3_header() + good +                                        // 3-10
                            gps_record("2024 02 30 10 00 00 0.0 0.0 0.0") +                // 11: Feb 30
                            bad_value +                                                     // 19-26: line 20 bad
                            "X05 2024 06 24 10 00 00 0.0\n" +                              // 27
                            "G07 2024 06 24 10 00 00 0.000000000000E+00\n" +
                            "     1.000000000000E+00\n" +                                  // 29: 1 orbit line
+                           eccentric +                                                    // 30-37
                            good.substr(0, good.size() - 2 * 81);                          // 2 lines short
   const NavData nav = parse_rinex_nav(text, "bad.nav");
   EXPECT_EQ(nav.kepler.size(), 1u);
   EXPECT_EQ(nav.report.rejected.count("malformed navigation record"), 3u);
   EXPECT_EQ(nav.report.rejected.count("unknown satellite system"), 1u);
   EXPECT_EQ(nav.report.rejected.count("truncated last record"), 1u);
+  EXPECT_EQ(nav.report.rejected.count("implausible ephemeris"), 1u);
+  EXPECT_EQ(nav.report.rejected.reasons().at("implausible ephemeris").examples.at(0), 30u);
   const auto& ex = nav.report.rejected.reasons().at("malformed navigation record").examples;
   ASSERT_EQ(ex.size(), 3u);
   EXPECT_EQ(ex[0], 11u);
   EXPECT_EQ(ex[1], 20u);
   EXPECT_EQ(ex[2], 28u);
-  EXPECT_EQ(nav.report.messages[1], "bad.nav:20: malformed navigation record: G05: value '2.0000000x0000E+00'");
+  EXPECT_EQ(nav.report.messages[1], "bad.nav:20: malformed navigation record: G05: value '1.0000000x0000E-03'");
 }
 
 TEST(RinexNav, HeaderErrors) {

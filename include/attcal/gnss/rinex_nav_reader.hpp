@@ -15,7 +15,8 @@
 /// Bad input: a header that cannot be interpreted (not a navigation file, version, no END OF
 /// HEADER) is an InputError naming file and line. A malformed record is skipped up to the next
 /// record, counted and described in NavData::report: "malformed navigation record",
-/// "truncated last record", "unknown satellite system", "line outside a record".
+/// "truncated last record", "unknown satellite system", "line outside a record", "implausible
+/// ephemeris" (an orbit radius outside 10 000-50 000 km or an eccentricity of 0.5 or more).
 
 #include <string>
 #include <string_view>

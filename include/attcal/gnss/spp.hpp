@@ -19,9 +19,10 @@
 ///
 /// Least squares: x from the previous epoch (or the header's approximate position, or the
 /// Earth's centre) is refined by Gauss-Newton steps N dx = A^T W v, N = A^T W A, until the
-/// position moves less than 0.1 mm (at most max_iterations). Satellites below the elevation mask
-/// are left out once the position is known to 100 km. The covariance of the unknowns is N^-1
-/// (the a-priori weights, not rescaled).
+/// position moves less than 0.1 mm (at most max_iterations). Elevations, the mask and the
+/// atmospheric delays apply once the position is more than 6000 km from the Earth's centre (one
+/// step from the centre gets there). The covariance of the unknowns is N^-1 (the a-priori
+/// weights, not rescaled).
 ///
 /// Integrity: the weighted sum of squared residuals Omega = v^T W v is tested against the
 /// chi-square quantile of probability 1 - false_alarm_probability with n - p degrees of freedom.
