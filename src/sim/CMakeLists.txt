@@ -14,6 +14,9 @@ attcal_module(sim
     sensor_writer.cpp
     truth_writer.cpp
     survey_writer.cpp
+    rinex_observation_model.cpp
+    rinex_obs_writer.cpp
+    rinex_output.cpp
     simulate.cpp
-  DEPS attcal::attitude attcal::geodesy attcal::time attcal::core Eigen3::Eigen
+  DEPS attcal::attitude attcal::gnss attcal::geodesy attcal::time attcal::core Eigen3::Eigen
   PRIVATE_DEPS attcal::io tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json)

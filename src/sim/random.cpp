@@ -14,6 +14,11 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+double keyed_uniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t key) {
+  constexpr double kTwoPowMinus53 = 1.0 / 9007199254740992.0;
+  return static_cast<double>(splitmix64(splitmix64(seed ^ splitmix64(stream)) ^ key) >> 11) * kTwoPowMinus53;
+}
+
 Random::Random(std::uint64_t seed, std::uint64_t stream)
     : engine_(splitmix64(splitmix64(seed) ^ splitmix64(stream ^ 0xA5A5A5A5A5A5A5A5ULL))) {}
 

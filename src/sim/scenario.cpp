@@ -5,8 +5,11 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <cctype>
 #include <cmath>
 #include <set>
+
+#include "attcal/gnss/signals.hpp"
 
 namespace attcal::sim {
 namespace {
@@ -179,6 +182,37 @@ void check_sensor(const SensorConfig& s, double duration_s, Checker& c) {
   c.range(s.corrupted_fraction, 0.0, 0.5, "sensor.corrupted_fraction");
 }
 
+void check_rinex(const RinexConfig& r, Checker& c) {
+  if (!r.enabled) return;
+  if (r.navigation.empty()) c.fail("rinex.navigation must name a broadcast navigation file");
+  if (r.signals.empty()) c.fail("rinex.signals must list at least one signal");
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < r.signals.size(); ++i) {
+    const std::string& s = r.signals[i];
+    const bool letter_ok = s.size() == 3 && (s[0] == 'G' || s[0] == 'E');
+    gnss::System sys = gnss::System::gps;
+    const bool band_ok = letter_ok && gnss::system_from_letter(s[0], sys) && gnss::carrier_frequency_hz(sys, s[1]);
+    const bool attribute_ok = s.size() == 3 && std::isupper(static_cast<unsigned char>(s[2])) != 0;
+    if (!band_ok || !attribute_ok) {
+      c.fail(fmt::format("rinex.signals[{}] = \"{}\" is not a GPS or Galileo signal (letter G or E, band, attribute: "
+                         "\"G1C\")", i + 1, s));
+    }
+    if (!seen.insert(s).second) c.fail(fmt::format("rinex.signals[{}] = \"{}\" is listed twice", i + 1, s));
+  }
+  c.range(r.elevation_mask_deg, 0.0, 60.0, "rinex.elevation_mask_deg");
+  c.range(r.code_sigma_m, 0.0, 10.0, "rinex.code_sigma_m");
+  c.range(r.phase_sigma_m, 0.0, 0.05, "rinex.phase_sigma_m");
+  c.range(r.code_multipath_m, 0.0, 10.0, "rinex.code_multipath_m");
+  c.range(r.phase_multipath_m, 0.0, 0.05, "rinex.phase_multipath_m");
+  c.range(r.multipath_correlation_time_s, 0.0, 86400.0, "rinex.multipath_correlation_time_s", true);
+  c.range(r.clock_bias_max_s, 0.0, 1e-3, "rinex.clock_bias_max_s");
+  c.range(r.clock_drift_max, 0.0, 1e-6, "rinex.clock_drift_max");
+  if (r.slips_per_antenna < 0 || r.slips_per_antenna > 1000) {
+    c.fail(fmt::format("rinex.slips_per_antenna = {} is outside [0, 1000]", r.slips_per_antenna));
+  }
+  c.range(r.slip_lli_fraction, 0.0, 1.0, "rinex.slip_lli_fraction");
+}
+
 }  // namespace
 
 std::int64_t gnss_interval_ms(const TrialConfig& trial) {
@@ -202,6 +236,7 @@ bool Scenario::IsValid(std::string* why) const {
   check_antennas(antennas, c);
   check_gnss(gnss_errors, c);
   check_sensor(sensor, trial.duration_s, c);
+  check_rinex(rinex, c);
   if (!c.ok() && why != nullptr) *why = c.why();
   return c.ok();
 }

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
 #include <set>
 #include <toml++/toml.h>
@@ -325,6 +326,38 @@ void read_sensor(Section& root, SensorConfig& c) {
   s.finish();
 }
 
+/// [rinex]; the navigation path is taken relative to the scenario file's folder.
+void read_rinex(Section& root, RinexConfig& r) {
+  const toml::table* tt = root.table("rinex");
+  if (tt == nullptr) return;
+  Section s(*tt, "rinex", root.file());
+  r.enabled = true;
+  const toml::node& nav = s.require("navigation");
+  if (!nav.is_string()) s.wrong_type("navigation", nav, "a string");
+  const std::filesystem::path p(nav.as_string()->get());
+  r.navigation = p.is_absolute() || p.empty() ? p.string() : (std::filesystem::path(root.file()).parent_path() / p).string();
+  if (const toml::node* n = s.get("signals")) {
+    const toml::array* a = n->as_array();
+    if (a == nullptr) s.wrong_type("signals", *n, "an array of strings");
+    r.signals.clear();
+    for (const toml::node& e : *a) {
+      if (!e.is_string()) s.wrong_type("signals", e, "an array of strings");
+      r.signals.push_back(e.as_string()->get());
+    }
+  }
+  s.number("elevation_mask_deg", r.elevation_mask_deg);
+  s.number("code_sigma_m", r.code_sigma_m);
+  s.number("phase_sigma_m", r.phase_sigma_m);
+  s.number("code_multipath_m", r.code_multipath_m);
+  s.number("phase_multipath_m", r.phase_multipath_m);
+  s.number("multipath_correlation_time_s", r.multipath_correlation_time_s);
+  s.number("clock_bias_max_s", r.clock_bias_max_s);
+  s.number("clock_drift_max", r.clock_drift_max);
+  s.integer("slips_per_antenna", r.slips_per_antenna);
+  s.number("slip_lli_fraction", r.slip_lli_fraction);
+  s.finish();
+}
+
 /// The line of the key a validation message starts with ("route.legs[2].speed_kn = ..."; its
 /// indices 1-based as the messages write them), or 0 when the file does not hold that key (the
 /// value is a default).
@@ -363,6 +396,7 @@ Scenario parse_scenario(std::string_view text, const std::string& path) {
   read_antennas(root, sc.antennas);
   read_gnss_errors(root, sc.gnss_errors);
   read_sensor(root, sc.sensor);
+  read_rinex(root, sc.rinex);
   root.finish();
   std::string why;
   if (!sc.IsValid(&why)) throw InputError(path, line_of_message_key(root_table, why), why);

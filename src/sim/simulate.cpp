@@ -13,6 +13,7 @@
 #include "attcal/sim/antenna_errors.hpp"
 #include "attcal/sim/pos_writer.hpp"
 #include "attcal/sim/random.hpp"
+#include "attcal/sim/rinex_output.hpp"
 #include "attcal/sim/sensor_model.hpp"
 #include "attcal/sim/sensor_writer.hpp"
 #include "attcal/sim/survey_writer.hpp"
@@ -58,7 +59,7 @@ std::vector<AntennaOutcome> antenna_outcomes(const Scenario& sc) {
     const AntennaSpec& spec = sc.antennas.antennas[i];
     AntennaOutcome a;
     a.name = spec.name;
-    a.file = "gnss/" + spec.name + ".pos";
+    a.file = sc.rinex.enabled ? "rinex/" + spec.name + ".obs" : "gnss/" + spec.name + ".pos";
     a.true_xyz_m = spec.xyz_m;
     const double ex = rng.normal(), ey = rng.normal(), ez = rng.normal();
     const bool perturb = sc.antennas.survey_error && i > 0;
@@ -67,6 +68,21 @@ std::vector<AntennaOutcome> antenna_outcomes(const Scenario& sc) {
     out.push_back(a);
   }
   return out;
+}
+
+/// [rinex]: the RINEX files (rinex_output.hpp) and truth.csv, whose Q columns are 1 where the
+/// antenna's file has the epoch and 0 where not.
+void write_rinex(const Scenario& sc, TruthGenerator& truth, const fs::path& dir, SimulationSummary& summary) {
+  const Timeline& tl = truth.timeline();
+  RinexOutput rinex(sc, tl, dir, summary);
+  OutputFile csv(dir, "truth.csv", summary);
+  csv.write(truth_csv_header(sc.antennas.antennas));
+  for (std::size_t k = 0; k < tl.gnss_epoch_count(); ++k) {
+    const EpochTruth t = truth.epoch(k);
+    csv.write(format_truth_row(t, rinex.write_epoch(k)));
+  }
+  rinex.finish();
+  csv.close();
 }
 
 void write_gnss(const Scenario& sc, TruthGenerator& truth, const fs::path& dir, SimulationSummary& summary) {
@@ -150,7 +166,7 @@ SimulationSummary simulate(const Scenario& scenario, const std::string& out_dir)
   if (!scenario.IsValid(&why)) throw InputError(why);
   const fs::path dir(out_dir);
   std::error_code ec;
-  for (const char* sub : {"gnss", "mru"}) {
+  for (const char* sub : {scenario.rinex.enabled ? "rinex" : "gnss", "mru"}) {
     fs::create_directories(dir / sub, ec);
     if (ec) throw InputError((dir / sub).string(), 0, "cannot create folder: " + ec.message());
   }
@@ -166,7 +182,11 @@ SimulationSummary simulate(const Scenario& scenario, const std::string& out_dir)
   OutputFile survey(dir, "survey.toml", summary);
   survey.write(format_survey(scenario, summary.antennas, sensor_file_name(scenario.sensor.format)));
   survey.close();
-  write_gnss(scenario, truth, dir, summary);
+  if (scenario.rinex.enabled) {
+    write_rinex(scenario, truth, dir, summary);
+  } else {
+    write_gnss(scenario, truth, dir, summary);
+  }
   write_sensor(scenario, truth, dir, summary);
   OutputFile json(dir, "truth.json", summary);  // lists itself in summary.files before the write
   json.write(format_truth_json(scenario, tl, summary));

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+
 namespace attcal::sim {
 namespace {
 
@@ -37,12 +39,18 @@ std::string format_survey(const Scenario& sc, const std::vector<AntennaOutcome>&
     s += fmt::format("name = \"{}\"\n", a.name);
     s += fmt::format("xyz_m = [{}, {}, {}]\n", toml_float(a.survey_xyz_m.x()), toml_float(a.survey_xyz_m.y()),
                      toml_float(a.survey_xyz_m.z()));
-    s += fmt::format("positions = \"{}\"\n", a.file);
+    s += fmt::format("{} = \"{}\"\n", sc.rinex.enabled ? "observations" : "positions", a.file);
   }
   s += "\n[gnss]\n";
-  s += "format = \"rtklib-pos\"\n";
-  s += "min_quality = \"fix\"\n";
-  s += "max_time_offset_s = 0.005\n";
+  if (sc.rinex.enabled) {
+    s += "format = \"rinex\"\n";
+    s += fmt::format("navigation = [\"{}\"]\n",
+                     std::filesystem::absolute(sc.rinex.navigation).lexically_normal().string());
+  } else {
+    s += "format = \"rtklib-pos\"\n";
+    s += "min_quality = \"fix\"\n";
+    s += "max_time_offset_s = 0.005\n";
+  }
   s += "\n[sensor]\n";
   s += fmt::format("file = \"{}\"\n", sensor_file);
   s += fmt::format("format = \"{}\"\n", sensor_log_format(sc.sensor.format));

@@ -103,6 +103,31 @@ Json sensor_json(const SensorConfig& c, const Timeline& tl, const SimulationSumm
           {"dropouts", gaps}};
 }
 
+Json rinex_json(const RinexConfig& r, const SimulationSummary& s) {
+  Json antennas = Json::array();
+  for (std::size_t i = 0; i < s.antennas.size(); ++i) {
+    antennas.push_back({{"name", s.antennas[i].name},
+                        {"clock_bias_s", s.rinex.clock_bias_s[i]},
+                        {"clock_drift", s.rinex.clock_drift[i]},
+                        {"observations", s.rinex.observations[i]}});
+  }
+  Json slips = Json::array();
+  for (const SlipOutcome& x : s.rinex.slips) {
+    slips.push_back({{"antenna", x.antenna}, {"time_gpst", format_iso(x.time, 3)}, {"satellite", x.satellite},
+                     {"signal", x.signal}, {"cycles", x.cycles}, {"lli", x.lli}});
+  }
+  return {{"navigation", s.rinex.navigation},
+          {"signals", r.signals},
+          {"elevation_mask_deg", r.elevation_mask_deg},
+          {"code_sigma_m", r.code_sigma_m},
+          {"phase_sigma_m", r.phase_sigma_m},
+          {"code_multipath_m", r.code_multipath_m},
+          {"phase_multipath_m", r.phase_multipath_m},
+          {"multipath_correlation_time_s", r.multipath_correlation_time_s},
+          {"antennas", antennas},
+          {"slips", slips}};
+}
+
 }  // namespace
 
 std::string truth_csv_header(const std::vector<AntennaSpec>& antennas) {
@@ -137,6 +162,7 @@ std::string format_truth_json(const Scenario& sc, const Timeline& tl, const Simu
   j["antennas"] = antennas_json(sc.antennas, s);
   j["gnss_errors"] = gnss_json(sc.gnss_errors, sc, tl.gnss_interval_s());
   j["sensor"] = sensor_json(sc.sensor, tl, s);
+  if (s.rinex.written) j["rinex"] = rinex_json(sc.rinex, s);
   j["files"] = s.files;
   return j.dump(2) + "\n";
 }

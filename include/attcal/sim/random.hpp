@@ -29,10 +29,15 @@ enum class Stream : std::uint64_t {
   sensor_noise = 3,
   sensor_corruption = 4,
   sensor_dropouts = 5,
+  rinex_clock = 6,          ///< receiver clock biases and drifts
+  rinex_bias = 7,           ///< keyed draws (keyed_uniform): ambiguities, fractional phase offsets
   antenna_white = 100,      ///< + antenna index
   antenna_multipath = 200,  ///< + antenna index
   antenna_float = 300,      ///< + antenna index
   antenna_quality = 400,    ///< + antenna index (missing / float decisions, ratio)
+  rinex_noise = 500,        ///< + antenna index (white code and phase noise)
+  rinex_multipath = 600,    ///< + antenna index
+  rinex_slips = 700,        ///< + antenna index (when, where and how large)
 };
 
 /// The stream of a per-antenna concern for antenna `index` (0-based).
@@ -61,6 +66,10 @@ class Random {
   double spare_ = 0.0;
   bool has_spare_ = false;
 };
+
+/// A uniform value in [0, 1) that depends only on (seed, stream, key), not on the order of
+/// the calls: 53 bits of splitmix64(splitmix64(seed ^ splitmix64(stream)) ^ key).
+double keyed_uniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t key);
 
 /// SplitMix64 finaliser (Steele, Lea, Flood 2014): a bijective mix of a 64-bit word.
 std::uint64_t splitmix64(std::uint64_t x);

@@ -173,6 +173,31 @@ struct SensorConfig {
   friend bool operator==(const SensorConfig&, const SensorConfig&) = default;
 };
 
+/// [rinex]: raw GNSS instead of positions. With it, each antenna gets a RINEX 3.04 observation
+/// file computed from a real broadcast navigation file (rinex_observation_model.hpp), and
+/// survey.toml points at them ([gnss] format = "rinex"); without it, .pos positions as before.
+/// Noise and multipath scale with elevation as sigma / sin(el); sigmas are at the zenith.
+struct RinexConfig {
+  bool enabled = false;  ///< the scenario has a [rinex] table
+  /// Broadcast navigation file (RINEX 3, GPS/Galileo ephemerides and the GPS Klobuchar
+  /// coefficients); relative paths are taken from the scenario file's folder. Required.
+  std::string navigation;
+  /// Signals written, as system letter + RINEX band + attribute; each gives C, L and D
+  /// observations. G and E only; the systems written are those named here.
+  std::vector<std::string> signals = {"G1C", "G2W", "E1C", "E5Q"};
+  double elevation_mask_deg = 10.0;         ///< at each antenna's local level, [0, 60]
+  double code_sigma_m = 0.3;                ///< white code noise at the zenith, [0, 10]
+  double phase_sigma_m = 0.002;             ///< white phase noise at the zenith, [0, 0.05]
+  double code_multipath_m = 0.5;            ///< Gauss-Markov code multipath at the zenith, [0, 10]
+  double phase_multipath_m = 0.003;         ///< Gauss-Markov phase multipath at the zenith, [0, 0.05]
+  double multipath_correlation_time_s = 60.0;  ///< (0, 86400]
+  double clock_bias_max_s = 1e-3;   ///< each receiver's clock bias is uniform in +-this, [0, 1e-3]
+  double clock_drift_max = 1e-8;    ///< each receiver's drift is uniform in +-this, s/s, [0, 1e-6]
+  int slips_per_antenna = 3;        ///< cycle slips injected per antenna, [0, 1000]
+  double slip_lli_fraction = 0.5;   ///< probability that a slip sets the LLI bit, [0, 1]
+  friend bool operator==(const RinexConfig&, const RinexConfig&) = default;
+};
+
 struct Scenario {
   TrialConfig trial;
   RouteConfig route;
@@ -180,6 +205,7 @@ struct Scenario {
   AntennaConfig antennas;
   GnssErrorConfig gnss_errors;
   SensorConfig sensor;
+  RinexConfig rinex;
 
   /// True when every field is inside its documented range. Otherwise false, with the first
   /// problem, naming the key as in the scenario file, in *why (when why is not null).

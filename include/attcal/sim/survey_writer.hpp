@@ -7,6 +7,8 @@
 ///   [antennas] frame = "xstbd-yfwd-zup", sigma_m, one [[antennas.antenna]] per antenna (name,
 ///              xyz_m as surveyed, positions = "gnss/NAME.pos")
 ///   [gnss]     format = "rtklib-pos", min_quality = "fix", max_time_offset_s = 0.005
+///              ([rinex] scenarios: format = "rinex", navigation = [the navigation file,
+///              absolute], and observations = "rinex/NAME.obs" in place of positions)
 ///   [sensor]   file, format (nmea | tss1 | csv), time_scale, latency_s = declared_latency_s,
 ///              max_gap_s = 0.2, nominal_arcsec; roll_definition = "tss" only for a TSS-roll
 ///              sensor (the survey reader's key; Euler is its default)

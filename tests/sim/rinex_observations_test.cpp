@@ -1,0 +1,242 @@
+// SPDX-License-Identifier: MIT
+// The simulator's RINEX observation files ([rinex]): read back whole with the project's reader;
+// without noise their double differences are those of the test's own light-time ranges from
+// the truth positions; the noise written has the configured scatter.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "attcal/core/error.hpp"
+#include "attcal/geodesy/geodetic.hpp"
+#include "attcal/gnss/atmosphere.hpp"
+#include "attcal/gnss/rinex_nav_reader.hpp"
+#include "attcal/gnss/signals.hpp"
+#include "attcal/sim/timeline.hpp"
+#include "rinex_sim_support.hpp"
+
+namespace attcal::sim {
+namespace {
+
+using namespace testing;
+constexpr double kC = gnss::constants::kSpeedOfLight;
+
+std::vector<std::string> signals_of(gnss::System s) {
+  return s == gnss::System::gps ? std::vector<std::string>{"1C", "2W"} : std::vector<std::string>{"1C", "5Q"};
+}
+
+TEST(RinexSimulation, FilesReadBackWithEveryEpochAndSignal) {
+  const std::string dir = fresh_dir();
+  const Scenario sc = rinex_scenario(30.0, {0.3, 0.002, 0.5, 0.003, 2});
+  const SimulationSummary s = simulate(sc, dir);
+  const Timeline tl(sc);
+  ASSERT_TRUE(s.rinex.written);
+  std::size_t reception_rows = 0;
+  for (std::size_t i = 0; i < s.antennas.size(); ++i) {
+    SCOPED_TRACE(s.antennas[i].name);
+    EXPECT_EQ(s.antennas[i].file, "rinex/" + s.antennas[i].name + ".obs");
+    gnss::ObsReadStats stats;
+    const std::vector<ReadEpoch> epochs = read_obs(dir + "/" + s.antennas[i].file, &stats);
+    EXPECT_EQ(stats.report.rejected.total(), 0U);
+    EXPECT_EQ(epochs.size(), s.antennas[i].written);
+    EXPECT_EQ(s.antennas[i].written + s.antennas[i].missing, tl.gnss_epoch_count());
+    // A receiver whose clock is ahead has its first tag received before the start: not written.
+    EXPECT_EQ(s.antennas[i].missing, s.rinex.clock_bias_s[i] > 0.0 ? 1U : 0U);
+    std::size_t values = 0;
+    for (std::size_t k = 0; k < epochs.size(); ++k) {
+      EXPECT_EQ(epochs[k].tag, tl.gnss_time(k + s.antennas[i].missing));
+      EXPECT_GE(epochs[k].obs.size(), 10U);
+      for (const auto& [sat, codes] : epochs[k].obs) {
+        ASSERT_TRUE(sat.system == gnss::System::gps || sat.system == gnss::System::galileo);
+        for (const std::string& sig : signals_of(sat.system)) {
+          for (const char type : {'C', 'L', 'D'}) {
+            const auto it = codes.find(std::string{type} + sig);
+            ASSERT_NE(it, codes.end()) << gnss::to_string(sat) << " " << type << sig;
+            EXPECT_TRUE(it->second.present());
+          }
+          ++values;
+        }
+      }
+    }
+    EXPECT_EQ(values, s.rinex.observations[i]);
+    reception_rows += epochs.size();
+  }
+  EXPECT_EQ(read_reception(dir).size(), reception_rows);
+  // survey.toml points at the files and the navigation file.
+  const std::string survey = read_text(dir + "/survey.toml");
+  EXPECT_NE(survey.find("format = \"rinex\""), std::string::npos);
+  EXPECT_NE(survey.find("observations = \"rinex/A4.obs\""), std::string::npos);
+  EXPECT_NE(survey.find("base.nav\"]"), std::string::npos);
+  EXPECT_EQ(survey.find("positions ="), std::string::npos);
+}
+
+// Without noise, multipath or slips, the DD of code and phase between antennas 1 and a and
+// satellites s and r (one signal) equals the DD of the test's ranges at the true reception
+// instants and positions (reception.csv) plus the DD of the troposphere (the documented
+// Saastamoinen model at each antenna; up to 2 mm here from the antennas' height differences),
+// the phase DD up to an integer number of wavelengths, constant through the trial. What remains:
+//   - rounding of F14.3: code 0.5 mm per value, 2 mm for four; phase 0.0005 cycles per value,
+//     0.002 cycles for four, 0.51 mm on E5a's 25.5 cm;
+//   - the ionosphere's DD over 15 m (Klobuchar's pierce points 15 m apart): below 1e-5 m;
+//   - the satellite clocks at emission instants up to 2 ms apart: |af1| < 1e-11, relativistic
+//     rate < 1e-11 s/s: below 1e-5 m; the receiver clocks cancel exactly;
+//   - reception.csv's 1e-5 m positions, the two light-time solutions (< 3e-5 m each).
+// Tolerances: code 2.05 mm, phase 0.002 lambda + 0.05 mm.
+TEST(RinexSimulation, DoubleDifferencesEqualTheGeometry) {
+  const std::string dir = fresh_dir();
+  const Scenario sc = rinex_scenario(120.0, {});
+  const SimulationSummary s = simulate(sc, dir);
+  const gnss::NavData nav = gnss::read_rinex_nav(nav_path());
+  const gnss::EphemerisStore store(nav);
+  const auto reception = read_reception(dir);
+  std::vector<std::vector<ReadEpoch>> files;
+  for (const auto& a : s.antennas) files.push_back(read_obs(dir + "/" + a.file));
+
+  struct Key {
+    std::size_t a;
+    std::string signal;
+    gnss::SatelliteId sat, ref;
+    auto operator<=>(const Key&) const = default;
+  };
+  std::map<Key, long> integers;
+  std::size_t compared = 0;
+  double worst_code = 0.0, worst_phase = 0.0, largest_troposphere = 0.0;
+  for (const ReadEpoch& e1 : files[0]) {
+    const std::string tag = format_iso(e1.tag, 3);
+    for (std::size_t a = 1; a < files.size(); ++a) {
+      const auto ea = std::find_if(files[a].begin(), files[a].end(), [&](const ReadEpoch& e) { return e.tag == e1.tag; });
+      if (ea == files[a].end()) continue;
+      const Reception& r1 = reception.at({tag, s.antennas[0].name});
+      const Reception& ra = reception.at({tag, s.antennas[a].name});
+      // Model value per satellite and antenna: range + troposphere, and the satellite's elevation.
+      auto model = [&](const Reception& r, gnss::SatelliteId sat, char band, double& trop) {
+        const Time t = e1.tag.plus_seconds(-r.clock_s);
+        const Geometry g = light_time(store.select(sat, band, t), t, r.x);
+        const geodesy::Geodetic p = geodesy::geodetic_from_ecef(r.x);
+        const double el = std::asin((geodesy::enu_from_ecef(p.lat_rad, p.lon_rad) * g.unit).z());
+        trop = gnss::saastamoinen_delay_m(p.lat_rad, p.height_m, el);
+        return g.range_m + trop;
+      };
+      for (const gnss::System sys : {gnss::System::gps, gnss::System::galileo}) {
+        for (const std::string& sig : signals_of(sys)) {
+          std::vector<gnss::SatelliteId> common;
+          for (const auto& [sat, codes] : e1.obs) {
+            if (sat.system == sys && ea->obs.count(sat) != 0) common.push_back(sat);
+          }
+          if (common.size() < 2) continue;
+          const gnss::SatelliteId ref = common.front();
+          const double lambda = kC / *gnss::carrier_frequency_hz(sys, sig[0]);
+          double t1r = 0, tar = 0, t1s = 0, tas = 0;
+          const double mr = model(ra, ref, sig[0], tar) - model(r1, ref, sig[0], t1r);
+          for (std::size_t j = 1; j < common.size(); ++j) {
+            const gnss::SatelliteId sat = common[j];
+            const double computed = model(ra, sat, sig[0], tas) - model(r1, sat, sig[0], t1s) - mr;
+            largest_troposphere = std::max(largest_troposphere, std::abs((tas - t1s) - (tar - t1r)));
+            auto dd = [&](char type) {
+              const std::string c = std::string{type} + sig;
+              return (ea->obs.at(sat).at(c).value - e1.obs.at(sat).at(c).value) -
+                     (ea->obs.at(ref).at(c).value - e1.obs.at(ref).at(c).value);
+            };
+            const double code = dd('C') - computed;
+            EXPECT_LE(std::abs(code), 2.05e-3) << tag << " " << gnss::to_string(sat) << sig;
+            const double cycles = dd('L') - computed / lambda;
+            const long n = std::lround(cycles);
+            const double phase = (cycles - static_cast<double>(n)) * lambda;
+            EXPECT_LE(std::abs(phase), 0.002 * lambda + 0.05e-3) << tag << " " << gnss::to_string(sat) << sig;
+            const auto [it, fresh] = integers.try_emplace(Key{a, std::string{system_letter(sys)} + sig, sat, ref}, n);
+            if (!fresh) EXPECT_EQ(it->second, n) << "the DD ambiguity changed without a slip";
+            worst_code = std::max(worst_code, std::abs(code));
+            worst_phase = std::max(worst_phase, std::abs(phase));
+            ++compared;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 3U * 120U * 4U * 5U);  // 3 pairs, 120 epochs, 4 signals, at least 6 satellites each
+  std::printf("DD vs geometry: %zu DDs, worst code %.2f mm, worst phase %.3f mm, largest troposphere DD %.2f mm\n",
+              compared, worst_code * 1e3, worst_phase * 1e3, largest_troposphere * 1e3);
+}
+
+// The white noise written: the same scenario and seed with and without it differ by the noise
+// alone (every other draw has its own stream), which divided by sigma / sin(el) must be N(0, 1).
+// With n values the sample sd's standard error is 1 / sqrt(2 n), the mean's 1 / sqrt(n):
+// tolerance 5 of them. F14.3 rounding adds (0.29 mm)^2 per value, below 1e-5 of the code's
+// variance and 0.3 % of the phase's (0.19 mm cycle rounding at >= 2 mm).
+TEST(RinexSimulation, NoiseHasTheConfiguredScatter) {
+  const std::string quiet_dir = fresh_dir("-quiet"), noisy_dir = fresh_dir("-noisy");
+  const RinexErrors noise{0.3, 0.002, 0.0, 0.0, 0};
+  const SimulationSummary s = simulate(rinex_scenario(60.0, {}), quiet_dir);
+  simulate(rinex_scenario(60.0, noise), noisy_dir);
+  const gnss::NavData nav = gnss::read_rinex_nav(nav_path());
+  const gnss::EphemerisStore store(nav);
+  const auto reception = read_reception(quiet_dir);
+  std::map<char, std::vector<double>> z;  // 'C', 'L'
+  for (const auto& a : s.antennas) {
+    const std::vector<ReadEpoch> quiet = read_obs(quiet_dir + "/" + a.file), noisy = read_obs(noisy_dir + "/" + a.file);
+    ASSERT_EQ(quiet.size(), noisy.size());
+    for (std::size_t k = 0; k < quiet.size(); ++k) {
+      const Reception& r = reception.at({format_iso(quiet[k].tag, 3), a.name});
+      const Time t = quiet[k].tag.plus_seconds(-r.clock_s);
+      const geodesy::Geodetic p = geodesy::geodetic_from_ecef(r.x);
+      for (const auto& [sat, codes] : quiet[k].obs) {
+        const Geometry g = light_time(store.select(sat, '1', t), t, r.x);
+        const double sin_el = (geodesy::enu_from_ecef(p.lat_rad, p.lon_rad) * g.unit).z();
+        for (const std::string& sig : signals_of(sat.system)) {
+          const double lambda = kC / *gnss::carrier_frequency_hz(sat.system, sig[0]);
+          const double dc = noisy[k].obs.at(sat).at("C" + sig).value - codes.at("C" + sig).value;
+          const double dl = (noisy[k].obs.at(sat).at("L" + sig).value - codes.at("L" + sig).value) * lambda;
+          z['C'].push_back(dc * sin_el / noise.code_sigma_m);
+          z['L'].push_back(dl * sin_el / noise.phase_sigma_m);
+        }
+      }
+    }
+  }
+  for (const auto& [kind, values] : z) {
+    const double n = static_cast<double>(values.size());
+    double mean = 0.0, sq = 0.0;
+    for (double v : values) mean += v / n;
+    for (double v : values) sq += (v - mean) * (v - mean) / (n - 1.0);
+    const double sd = std::sqrt(sq);
+    std::printf("%c noise: %zu values, mean %.4f sigma, sd %.4f of the configured\n", kind, values.size(), mean, sd);
+    EXPECT_GT(n, 5000.0);
+    EXPECT_LE(std::abs(mean), 5.0 / std::sqrt(n)) << kind;
+    EXPECT_LE(std::abs(sd - 1.0), 5.0 / std::sqrt(2.0 * n)) << kind;
+  }
+}
+
+TEST(RinexSimulation, ScenarioKeysAreValidated) {
+  EXPECT_THROW(parse_scenario("[rinex]\ncode_sigma_m = 0.3\n", "x.toml"), InputError);  // no navigation
+  try {
+    parse_scenario("[rinex]\nnavigation = \"a.nav\"\nsignals = [\"G1C\", \"R1C\"]\n", "x.toml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.toml:3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rinex.signals[2] = \"R1C\""), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_scenario("[rinex]\nnavigation = \"a.nav\"\nphase_sigma_m = -1\n", "x.toml"), InputError);
+  EXPECT_THROW(parse_scenario("[rinex]\nnavigation = \"a.nav\"\nclock_bias_max_s = 0.01\n", "x.toml"), InputError);
+  EXPECT_THROW(parse_scenario("[rinex]\nnavigation = \"a.nav\"\nsatellites = 3\n", "x.toml"), InputError);
+  // A relative navigation path is taken from the scenario's folder.
+  const Scenario sc = parse_scenario("[rinex]\nnavigation = \"nav/b.nav\"\n", "/some/where/s.toml");
+  EXPECT_EQ(sc.rinex.navigation, "/some/where/nav/b.nav");
+  EXPECT_TRUE(sc.rinex.enabled);
+  EXPECT_FALSE(parse_scenario("", "x.toml").rinex.enabled);
+}
+
+TEST(RinexSimulation, TrialOutsideTheNavigationWindowIsRefused) {
+  Scenario sc = rinex_scenario(30.0, {});
+  sc.trial.start_utc = Time::from_calendar({2024, 6, 25, 8, 0, 0.0}, TimeScale::utc);  // a day later
+  try {
+    simulate(sc, fresh_dir());
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("base.nav"), std::string::npos) << m;
+    EXPECT_NE(m.find("2024-06-25T08:00:18"), std::string::npos) << m;
+    EXPECT_NE(m.find("valid broadcast ephemeris"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace attcal::sim
