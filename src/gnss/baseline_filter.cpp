@@ -14,6 +14,7 @@
 #include "attcal/gnss/emission.hpp"
 #include "attcal/gnss/ephemeris_store.hpp"
 #include "attcal/gnss/lambda.hpp"
+#include "attcal/gnss/rigid_body_check.hpp"
 #include "attcal/gnss/rinex_nav_reader.hpp"
 #include "attcal/gnss/rinex_obs_reader.hpp"
 #include "attcal/gnss/signals.hpp"
@@ -47,6 +48,9 @@ std::string BaselineFilterOptions::validate() const {
   if (!(ionosphere_random_walk_s > 0.0)) return "ionosphere_random_walk_s must be > 0";
   if (!(max_outage_s > 0.0)) return "max_outage_s must be > 0";
   if (!(ambiguity_prior_sigma_cycles > 0.0)) return "ambiguity_prior_sigma_cycles must be > 0";
+  if (rigid_body && !(rigid_body->sigma_m >= 0.0)) return "the rigid body's sigma_m must be >= 0";
+  if (rigid_body && !(rigid_body->significance > 0.0 && rigid_body->significance < 1.0))
+    return "the rigid body's significance must be in (0, 1)";
   for (const double v : {weighting.phase_a_m, weighting.phase_b_m, weighting.code_a_m, weighting.code_b_m})
     if (!(v >= 0.0)) return "weights must be >= 0";
   if (!(weighting.phase_a_m + weighting.phase_b_m > 0.0) || !(weighting.code_a_m + weighting.code_b_m > 0.0))
@@ -59,6 +63,9 @@ BaselineFilter::BaselineFilter(int antennas, BaselineFilterOptions options)
   if (antennas_ < 2) throw InputError("baseline filter: at least 2 antennas are needed");
   const std::string problem = options_.validate();
   if (!problem.empty()) throw InputError("baseline filter options: " + problem);
+  if (options_.rigid_body && options_.rigid_body->bf_m.size() != static_cast<std::size_t>(antennas_))
+    throw InputError("baseline filter: the rigid body has " + std::to_string(options_.rigid_body->bf_m.size()) +
+                     " antennas, the observations " + std::to_string(antennas_));
   ionosphere_sigma_m_.resize(static_cast<std::size_t>(antennas_));
 }
 
@@ -402,14 +409,24 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
       if (ratio >= options_.ratio_threshold) {
         const Eigen::LDLT<Eigen::MatrixXd> ql(q_s);
         const Eigen::VectorXd b_fixed = x_.head(nb) - p_ba * ql.solve(a_s - c.candidates[0]);
-        out.fixed = true;
-        for (int a = 1; a < antennas_; ++a) out.baseline_fixed[static_cast<std::size_t>(a - 1)] = present_antenna[static_cast<std::size_t>(a)] != 0;
-        out.fixed_ratio = ratio;
-        out.ambiguities_fixed = static_cast<int>(ns);
-        out.fixed_covariance_m2 = p_.topLeftCorner(nb, nb) - p_ba * ql.solve(p_ba.transpose());
-        out.fixed_ecef_m.resize(static_cast<std::size_t>(antennas_ - 1));
-        for (int a = 1; a < antennas_; ++a) out.fixed_ecef_m[static_cast<std::size_t>(a - 1)] = b_fixed.segment<3>(3 * (a - 1));
-        break;
+        std::vector<Eigen::Vector3d> baselines(static_cast<std::size_t>(antennas_ - 1));
+        std::vector<bool> with_phases(static_cast<std::size_t>(antennas_ - 1));
+        for (int a = 1; a < antennas_; ++a) {
+          baselines[static_cast<std::size_t>(a - 1)] = b_fixed.segment<3>(3 * (a - 1));
+          with_phases[static_cast<std::size_t>(a - 1)] = present_antenna[static_cast<std::size_t>(a)] != 0;
+        }
+        Eigen::MatrixXd p_fixed = p_.topLeftCorner(nb, nb) - p_ba * ql.solve(p_ba.transpose());
+        // The candidate must also put the antennas where the hull has them (rigid_body_check.hpp).
+        if (!options_.rigid_body || test_rigid_body(*options_.rigid_body, baselines, p_fixed, with_phases).passed) {
+          out.fixed = true;
+          out.baseline_fixed = std::move(with_phases);
+          out.fixed_ratio = ratio;
+          out.ambiguities_fixed = static_cast<int>(ns);
+          out.fixed_covariance_m2 = std::move(p_fixed);
+          out.fixed_ecef_m = std::move(baselines);
+          break;
+        }
+        ++out.rigid_body_rejections;
       }
       if (subset.size() <= 4) break;
       Eigen::Index worst = 0;
@@ -425,13 +442,15 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
 namespace {
 
 // The next epoch with observations of a reader, counting the others; false at the end.
-bool next_observations(RinexObsReader& reader, ObsEpoch& e, std::size_t& observation_epochs, std::size_t& events) {
+bool next_observations(RinexObsReader& reader, ObsEpoch& e, std::size_t& observation_epochs, std::size_t& events,
+                       RejectionTally& unused) {
   while (reader.next(e)) {
     if (e.has_observations() && e.has_time) {
       ++observation_epochs;
       return true;
     }
     ++events;
+    unused.add(kEventRecord, e.line);
   }
   return false;
 }
@@ -545,24 +564,27 @@ BaselineRun process_baselines(const std::vector<std::string>& obs, const std::ve
   counts.without_antenna1_partner.assign(obs.size() - 1, 0);
   counts.antenna1_without_partner.assign(obs.size() - 1, 0);
   counts.no_position.assign(obs.size() - 1, 0);
+  counts.unused.assign(obs.size(), {});
 
   std::vector<ObsEpoch> epochs(obs.size());
   std::vector<bool> pending(obs.size(), false);
   for (int a = 1; a < n; ++a)
     pending[static_cast<std::size_t>(a)] = next_observations(readers[static_cast<std::size_t>(a)], epochs[static_cast<std::size_t>(a)],
                                                              counts.observation_epochs[static_cast<std::size_t>(a)],
-                                                             counts.event_epochs[static_cast<std::size_t>(a)]);
+                                                             counts.event_epochs[static_cast<std::size_t>(a)],
+                                                             counts.unused[static_cast<std::size_t>(a)]);
   std::vector<std::optional<Eigen::Vector3d>> last_position(obs.size());
   std::size_t mean_count = 0;
   std::optional<bool> troposphere;  // decided at the first epoch with every position
-  while (next_observations(readers[0], epochs[0], counts.observation_epochs[0], counts.event_epochs[0])) {
+  while (next_observations(readers[0], epochs[0], counts.observation_epochs[0], counts.event_epochs[0], counts.unused[0])) {
     const Time t1 = epochs[0].time;
     std::vector<bool> paired(obs.size(), false);
     for (int a = 1; a < n; ++a) {
       const auto ua = static_cast<std::size_t>(a);
       while (pending[ua] && seconds_between(epochs[ua].time, t1) < -options.pairing_tolerance_s) {
         ++counts.without_antenna1_partner[ua - 1];
-        pending[ua] = next_observations(readers[ua], epochs[ua], counts.observation_epochs[ua], counts.event_epochs[ua]);
+        counts.unused[ua].add(kNoAntenna1Partner, epochs[ua].line);
+        pending[ua] = next_observations(readers[ua], epochs[ua], counts.observation_epochs[ua], counts.event_epochs[ua], counts.unused[ua]);
       }
       if (pending[ua] && std::abs(seconds_between(epochs[ua].time, t1)) <= options.pairing_tolerance_s) {
         paired[ua] = true;
@@ -586,10 +608,15 @@ BaselineRun process_baselines(const std::vector<std::string>& obs, const std::ve
         last_position[ua] = sa.position_ecef_m;
       } else if (s1.valid) {
         ++counts.no_position[ua - 1];
+        counts.unused[ua].add(kNoPosition, epochs[ua].line);
       }
     }
     if (!s1.valid) {
       ++counts.no_position_antenna1;
+      counts.unused[0].add(kNoPosition, epochs[0].line);
+      for (int a = 1; a < n; ++a)
+        if (paired[static_cast<std::size_t>(a)])
+          counts.unused[static_cast<std::size_t>(a)].add(kNoAntenna1Position, epochs[static_cast<std::size_t>(a)].line);
     } else {
       const Eigen::Vector3d x1 = s1.position_ecef_m;
       run.antenna1_mean_ecef_m += x1;
@@ -616,24 +643,37 @@ BaselineRun process_baselines(const std::vector<std::string>& obs, const std::ve
         ants[ua] = antenna_observations(readers[ua].header(), epochs[ua], store, options, sol[ua]->time, x1 + b, up,
                                         run.troposphere);
       }
-      run.epochs.push_back(filter.update(t1, ants, initial));
+      BaselineEpoch& solved = run.epochs.emplace_back(filter.update(t1, ants, initial));
+      solved.antenna1_ecef_m = x1;
+      solved.lines.assign(obs.size(), 0);
+      solved.lines[0] = epochs[0].line;
+      for (int a = 1; a < n; ++a) {
+        const auto ua = static_cast<std::size_t>(a);
+        if (solved.present[ua - 1]) {
+          solved.lines[ua] = epochs[ua].line;
+        } else if (sol[ua]) {
+          counts.unused[ua].add(kNoUsableObservation, epochs[ua].line);
+        }
+      }
       ++counts.processed;
     }
     for (int a = 1; a < n; ++a) {
       const auto ua = static_cast<std::size_t>(a);
       if (paired[ua])
-        pending[ua] = next_observations(readers[ua], epochs[ua], counts.observation_epochs[ua], counts.event_epochs[ua]);
+        pending[ua] = next_observations(readers[ua], epochs[ua], counts.observation_epochs[ua], counts.event_epochs[ua], counts.unused[ua]);
     }
   }
   for (int a = 1; a < n; ++a) {
     const auto ua = static_cast<std::size_t>(a);
     while (pending[ua]) {
       ++counts.without_antenna1_partner[ua - 1];
-      pending[ua] = next_observations(readers[ua], epochs[ua], counts.observation_epochs[ua], counts.event_epochs[ua]);
+      counts.unused[ua].add(kNoAntenna1Partner, epochs[ua].line);
+      pending[ua] = next_observations(readers[ua], epochs[ua], counts.observation_epochs[ua], counts.event_epochs[ua], counts.unused[ua]);
     }
   }
   if (mean_count > 0) run.antenna1_mean_ecef_m /= static_cast<double>(mean_count);
   counts.slips = filter.slips();
+  for (const RinexObsReader& r : readers) counts.reports.push_back(r.stats().report);
   return run;
 }
 

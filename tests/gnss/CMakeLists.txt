@@ -1,7 +1,7 @@
 attcal_test(gnss_test SOURCES rinex_obs_test.cpp rinex_obs_real_test.cpp rinex_nav_test.cpp orbit_reference_test.cpp
             spp_test.cpp spp_real_test.cpp pos_writer_test.cpp
             LIBS attcal::gnss attcal::io)
-attcal_test(gnss_lambda_test SOURCES lambda_test.cpp LIBS attcal::gnss)
+attcal_test(gnss_lambda_test SOURCES lambda_test.cpp rigid_body_check_test.cpp LIBS attcal::gnss)
 
 # RTKLIB as a peer: rnx2rtkp (Debian package rtklib, scripts/install-deps.sh) runs at test time on
 # the real files; its solutions and trace are what gnss_rtklib_test compares against.

@@ -254,6 +254,66 @@ TEST(BaselineReal, EpochsWithoutPartnerAreCounted) {
   }
   EXPECT_EQ(absent, 3u);
   EXPECT_EQ(fixed, 296u);  // every epoch with both receivers (no phases, nothing to fix without)
+  // Every epoch record of both files is used or counted under its reason, with its line.
+  EXPECT_EQ(run_gaps.counts.unused[0].total(), 0u);
+  EXPECT_EQ(run_gaps.counts.unused[1].total(), 2u);
+  EXPECT_EQ(run_gaps.counts.unused[1].count(kNoAntenna1Partner), 2u);
+  EXPECT_EQ(run_gaps.counts.reports[0].rejected.total() + run_gaps.counts.reports[1].rejected.total(), 0u);
+  for (const BaselineEpoch& e : run_gaps.epochs) {
+    EXPECT_GT(e.lines[0], 0u);
+    EXPECT_EQ(e.lines[1] > 0, e.present[0]);
+  }
+}
+
+// The hull of the pair: antenna 2 at the truth's distance from antenna 1 (only the shape is
+// used; a single baseline's shape is its length). sigma 1.5 mm: the truth's rounding, 0.87 mm
+// as a vector, with margin.
+RigidBody pair_hull(double length_m) { return {{Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, length_m, 0.0)}, 0.0015, 0.001}; }
+
+TEST(BaselineReal, RigidBodyKeepsTheRightFixes) {
+  // GPS L1 alone, the weakest set here: the rigid body must not cost a fix that is right, and
+  // the fixes must be the same integers (the same baselines).
+  BaselineFilterOptions o;
+  o.systems = {true, false, false, false, false, false, false};
+  o.signals = {"G1C"};
+  const BaselineRun free = run(o);
+  o.rigid_body = pair_hull(truth().norm());
+  const BaselineRun held = run(o);
+  ASSERT_EQ(free.epochs.size(), held.epochs.size());
+  std::size_t fixed = 0, rejections = 0;
+  for (std::size_t i = 0; i < held.epochs.size(); ++i) {
+    const BaselineEpoch &a = free.epochs[i], &b = held.epochs[i];
+    EXPECT_EQ(a.fixed, b.fixed);
+    if (a.fixed && b.fixed) {
+      EXPECT_LT((a.fixed_ecef_m[0] - b.fixed_ecef_m[0]).norm(), 1e-9);
+    }
+    fixed += b.fixed ? 1 : 0;
+    rejections += static_cast<std::size_t>(b.rigid_body_rejections);
+  }
+  EXPECT_EQ(fixed, held.epochs.size());
+  EXPECT_EQ(rejections, 0u);
+}
+
+TEST(BaselineReal, RigidBodyRejectsFixesThatBreakTheHull) {
+  // A hull whose antenna 2 is 3 cm farther (a mistyped survey): the right integers give the
+  // truth's length to a fraction of a millimetre, 20 of the test's standard deviations from
+  // the hull, and are refused at every epoch. Partial fixing goes on down to 4 ambiguities;
+  // what it may still accept is a set too weak to contradict the hull: none is precise (the
+  // test at 0.1 % passes a length 3 cm off only with sqrt(u^T C u + sigma^2) >= 3 cm / 3.29).
+  BaselineFilterOptions o;
+  o.rigid_body = pair_hull(truth().norm() + 0.03);
+  const BaselineRun r = run(o);
+  std::size_t fixed = 0, rejections = 0;
+  for (const BaselineEpoch& e : r.epochs) {
+    rejections += static_cast<std::size_t>(e.rigid_body_rejections);
+    EXPECT_GE(e.rigid_body_rejections, 1);  // the full set, at least
+    if (!e.fixed) continue;
+    ++fixed;
+    const Eigen::Vector3d u = e.fixed_ecef_m[0].normalized();
+    EXPECT_GT(std::sqrt(u.dot(e.fixed_covariance_m2 * u)), 0.005) << "a precise fix accepted against the hull";
+  }
+  std::printf("hull 3 cm long: %zu of %zu epochs fixed (on weak partial sets), %zu candidate sets refused\n", fixed,
+              r.epochs.size(), rejections);
 }
 
 }  // namespace

@@ -52,8 +52,9 @@
 ///
 /// Integer resolution (lambda.hpp): the DD ambiguities a = T N of the epoch's phase DDs (T of
 /// +-1), their float covariance Q_aa = T P_NN T^T; LAMBDA's best and second-best candidates
-/// are accepted when the ratio of their squared norms is at least ratio_threshold. When the
-/// full set fails, the ambiguity of largest float variance is left out and the rest tried
+/// are accepted when the ratio of their squared norms is at least ratio_threshold and, with a
+/// surveyed hull (rigid_body), the baselines fixed on the best pass the rigid-body test of
+/// rigid_body_check.hpp. When the full set fails either, the ambiguity of largest float variance is left out and the rest tried
 /// again (partial fixing), as long as every baseline with phases at the epoch keeps 4 of its
 /// ambiguities (the fewest fixed phases that over-determine its 3 coordinates); an epoch
 /// where one has fewer is not fixed. The fixed
@@ -68,10 +69,14 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "attcal/core/angle.hpp"
+#include "attcal/core/tally.hpp"
 #include "attcal/gnss/double_difference.hpp"
+#include "attcal/gnss/read_report.hpp"
+#include "attcal/gnss/rigid_body_check.hpp"
 #include "attcal/time/time.hpp"
 
 namespace attcal::gnss {
@@ -114,6 +119,11 @@ struct BaselineFilterOptions {
   /// The ionospheric states' random walk: their variance grows by the prior's every this many
   /// seconds, s (> 0): the differential ionosphere of a static pair drifts over hours.
   double ionosphere_random_walk_s = 3600.0;
+  /// The surveyed hull (rigid_body_check.hpp): a candidate set that passes the ratio test is
+  /// accepted only when its fixed baselines also pass the rigid-body test; one that fails it is
+  /// counted (BaselineEpoch::rigid_body_rejections) and partial fixing goes on as after a failed
+  /// ratio. Absent: no such test. Its bf_m must have one entry per antenna.
+  std::optional<RigidBody> rigid_body;
 
   std::string validate() const;
 };
@@ -126,6 +136,12 @@ struct SlipCounts {
 /// One epoch's solution.
 struct BaselineEpoch {
   Time time;  ///< antenna 1's time tag, GPST
+  /// Antenna 1's single-point position at this epoch, ECEF, m (process_baselines; zero from
+  /// BaselineFilter::update, which is given the geometry instead).
+  Eigen::Vector3d antenna1_ecef_m = Eigen::Vector3d::Zero();
+  /// Per antenna (index 0 antenna 1): the 1-based line of its epoch record in its observation
+  /// file, 0 where it has none at this epoch (process_baselines; empty from update).
+  std::vector<std::size_t> lines;
   /// Per antenna 2..N (index 0 is antenna 2): whether it had observations at this epoch.
   std::vector<bool> present;
   std::vector<Eigen::Vector3d> float_ecef_m;   ///< b_a, ECEF, m
@@ -140,6 +156,8 @@ struct BaselineEpoch {
   Eigen::MatrixXd fixed_covariance_m2;         ///< when fixed
   double ratio = 0.0;   ///< of the full set: second-best / best squared norm (0 when no search)
   double fixed_ratio = 0.0;    ///< of the set fixed (when fixed)
+  /// Candidate sets that passed the ratio test and failed the rigid-body test at this epoch.
+  int rigid_body_rejections = 0;
   int ambiguities = 0;  ///< DD ambiguities of the epoch
   int ambiguities_fixed = 0;   ///< of which fixed (all of them, or a partial set)
   int phase_dd = 0, code_dd = 0;
@@ -209,6 +227,13 @@ class BaselineFilter {
   SlipCounts slips_;
 };
 
+/// Why an epoch record of an observation file gave the filter nothing (BaselineRunCounts::unused).
+inline constexpr std::string_view kEventRecord = "event record (no observations)";
+inline constexpr std::string_view kNoAntenna1Partner = "no antenna-1 epoch within the pairing tolerance";
+inline constexpr std::string_view kNoPosition = "no single-point position";
+inline constexpr std::string_view kNoAntenna1Position = "antenna 1 has no single-point position at this epoch";
+inline constexpr std::string_view kNoUsableObservation = "no usable observation (elevation mask, systems, signals)";
+
 /// What became of the epochs of a set of RINEX observation files.
 struct BaselineRunCounts {
   std::vector<std::size_t> observation_epochs;  ///< per antenna, epochs with observations read
@@ -219,6 +244,12 @@ struct BaselineRunCounts {
   std::size_t processed = 0;             ///< antenna-1 epochs given to the filter
   std::size_t no_position_antenna1 = 0;  ///< antenna-1 epochs without a single-point solution
   std::vector<std::size_t> no_position;  ///< per antenna 2..N: paired epochs without its SPP (left out)
+  /// Per antenna (index 0 antenna 1): its epoch records that are in no BaselineEpoch (antenna 1:
+  /// in none; antenna a: not present in any), by reason (kEventRecord ...), with their lines.
+  /// With the readers' reports every record is accounted for: records read = epochs used +
+  /// unused + the report's rejected records.
+  std::vector<RejectionTally> unused;
+  std::vector<ReadReport> reports;  ///< per antenna: its reader's skipped records and messages
   SlipCounts slips;
 };
 
