@@ -69,8 +69,10 @@ RinexOutput::RinexOutput(const Scenario& sc, const Timeline& tl, const fs::path&
     const std::string& name = sc.antennas.antennas[i].name;
     summary.antennas[i].file = "rinex/" + name + ".obs";
     open(summary.antennas[i].file);
+    // The first tag written: the second when the first is received before the start.
+    const Time first = tl.gnss_time(model_->receiver_clock_s(i, 0.0) > 0.0 ? 1 : 0);
     RinexObsHeaderInfo info{name, start + (bf_m_.col(static_cast<Eigen::Index>(i))), model_->signals(),
-                            tl.gnss_interval_s(), tl.gnss_time(0)};
+                            tl.gnss_interval_s(), first};
     files_.back() << format_rinex_obs_header(info);
     summary.rinex.clock_bias_s.push_back(model_->clock_bias_s(i));
     summary.rinex.clock_drift.push_back(model_->clock_drift(i));

@@ -7,12 +7,14 @@
 #include <cmath>
 #include <set>
 
+#include "attcal/core/angle.hpp"
 #include "attcal/core/error.hpp"
 #include "attcal/geodesy/geodetic.hpp"
 #include "attcal/gnss/atmosphere.hpp"
 #include "attcal/gnss/rinex_nav_reader.hpp"
 #include "attcal/gnss/signals.hpp"
 #include "attcal/sim/timeline.hpp"
+#include "attcal/sim/trajectory.hpp"
 #include "rinex_sim_support.hpp"
 
 namespace attcal::sim {
@@ -22,7 +24,7 @@ using namespace testing;
 constexpr double kC = gnss::constants::kSpeedOfLight;
 
 std::vector<std::string> signals_of(gnss::System s) {
-  return s == gnss::System::gps ? std::vector<std::string>{"1C", "2W"} : std::vector<std::string>{"1C", "5Q"};
+  return s == gnss::System::gps ? std::vector<std::string>{"1C", "2W"} : std::vector<std::string>{"1C", "7Q"};
 }
 
 TEST(RinexSimulation, FilesReadBackWithEveryEpochAndSignal) {
@@ -38,6 +40,11 @@ TEST(RinexSimulation, FilesReadBackWithEveryEpochAndSignal) {
     gnss::ObsReadStats stats;
     const std::vector<ReadEpoch> epochs = read_obs(dir + "/" + s.antennas[i].file, &stats);
     EXPECT_EQ(stats.report.rejected.total(), 0U);
+    const gnss::RinexObsReader reader = gnss::RinexObsReader::open(dir + "/" + s.antennas[i].file);
+    EXPECT_EQ(reader.header().marker_name, s.antennas[i].name);
+    ASSERT_TRUE(reader.header().first_obs.has_value());
+    EXPECT_EQ(*reader.header().first_obs, tl.gnss_time(s.antennas[i].missing));
+    EXPECT_DOUBLE_EQ(reader.header().interval_s, 1.0);
     EXPECT_EQ(epochs.size(), s.antennas[i].written);
     EXPECT_EQ(s.antennas[i].written + s.antennas[i].missing, tl.gnss_epoch_count());
     // A receiver whose clock is ahead has its first tag received before the start: not written.
@@ -70,13 +77,55 @@ TEST(RinexSimulation, FilesReadBackWithEveryEpochAndSignal) {
   EXPECT_EQ(survey.find("positions ="), std::string::npos);
 }
 
+// reception.csv's antennas move as truth.csv's vessel: truth.csv's antenna 1 and attitude at
+// the tag give x_i(t) (trajectory.hpp's x_i = x_1 + E^T R^T b_i); the reception position is
+// x_i(t - dt_r), so x_recept + v dt_r = x_i(t) up to the velocity's error. v is the central
+// difference of reception.csv over +-1 s, wrong by |d3x/dt3| h^2 / 6: the lever arm (<= 20.6 m)
+// times the sea state's angular jerk (sum of A w^3 over the default roll, pitch and yaw
+// sinusoids, 0.11 rad/s^3) is 2.3 m/s^3, 0.38 m/s, times |dt_r| <= 1 ms: 0.4 mm. truth.csv's
+// rounding (1e-10 deg of latitude and longitude, 1e-9 deg of attitude) adds 1e-5 m. Bound 0.5 mm.
+TEST(RinexSimulation, ReceptionPositionsFollowTruthCsv) {
+  const std::string dir = fresh_dir();
+  const Scenario sc = rinex_scenario(40.0, {});
+  const SimulationSummary s = simulate(sc, dir);
+  const auto reception = read_reception(dir);
+  Eigen::Matrix3Xd bf(3, static_cast<Eigen::Index>(s.antennas.size()));
+  for (std::size_t i = 0; i < s.antennas.size(); ++i) bf.col(static_cast<Eigen::Index>(i)) = s.antennas[i].true_xyz_m;
+  const std::vector<std::string> rows = read_lines(dir + "/truth.csv");
+  std::size_t compared = 0;
+  double worst = 0.0;
+  for (std::size_t r = 2; r + 1 < rows.size(); ++r) {
+    const std::vector<std::string> f = split(rows[r], ',');
+    const attitude::MarineAttitude att{deg_to_rad(std::stod(f[1])), deg_to_rad(std::stod(f[2])),
+                                       deg_to_rad(std::stod(f[3]))};
+    const Eigen::Vector3d x1 =
+        geodesy::ecef_from_geodetic({deg_to_rad(std::stod(f[6])), deg_to_rad(std::stod(f[7])), std::stod(f[8])});
+    const Eigen::Matrix3Xd x = antenna_positions_ecef(x1, att, bf);
+    Time t;
+    ASSERT_TRUE(parse_iso(f[0], TimeScale::gpst, t));
+    for (std::size_t i = 0; i < s.antennas.size(); ++i) {
+      const auto now = reception.find({f[0], s.antennas[i].name});
+      const auto before = reception.find({format_iso(t.plus_seconds(-1.0), 3), s.antennas[i].name});
+      const auto after = reception.find({format_iso(t.plus_seconds(1.0), 3), s.antennas[i].name});
+      if (now == reception.end() || before == reception.end() || after == reception.end()) continue;
+      const Eigen::Vector3d v = (after->second.x - before->second.x) / 2.0;
+      const double d = (now->second.x + v * now->second.clock_s - x.col(static_cast<Eigen::Index>(i))).norm();
+      EXPECT_LE(d, 0.5e-3) << f[0] << " " << s.antennas[i].name;
+      worst = std::max(worst, d);
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 4U * 37U);
+  std::printf("reception.csv against truth.csv: %zu positions, worst %.3f mm\n", compared, worst * 1e3);
+}
+
 // Without noise, multipath or slips, the DD of code and phase between antennas 1 and a and
 // satellites s and r (one signal) equals the DD of the test's ranges at the true reception
 // instants and positions (reception.csv) plus the DD of the troposphere (the documented
 // Saastamoinen model at each antenna; up to 2 mm here from the antennas' height differences),
 // the phase DD up to an integer number of wavelengths, constant through the trial. What remains:
 //   - rounding of F14.3: code 0.5 mm per value, 2 mm for four; phase 0.0005 cycles per value,
-//     0.002 cycles for four, 0.51 mm on E5a's 25.5 cm;
+//     0.002 cycles for four, 0.50 mm on E5b's 24.8 cm;
 //   - the ionosphere's DD over 15 m (Klobuchar's pierce points 15 m apart): below 1e-5 m;
 //   - the satellite clocks at emission instants up to 2 ms apart: |af1| < 1e-11, relativistic
 //     rate < 1e-11 s/s: below 1e-5 m; the receiver clocks cancel exactly;
