@@ -37,35 +37,26 @@ SimRun run_filter(const Scenario& sc, const std::string& dir, const gnss::Baseli
 // (what the filter estimates: its geometry is at each receiver's single-point reception time).
 // The filter is weighted as the simulation's noise: phase sqrt(sigma^2 + sigma_mp^2) / sin(el)
 // (its (3) with a = 0), code alike, so that its fixed 3x3 covariance P of each baseline is the
-// epoch's true one and e^T P^-1 e is chi-square(3):
-//   - a fixed baseline is counted wrong when e^T P^-1 e exceeds the chi-square(3) 1e-6 quantile
-//     30.7 (a wrong integer, a wavelength of 19-25 cm in a DD, gives far more); at most 1 % of
-//     the fixed baselines may be wrong (the filter accepts by the ratio test alone: its
-//     partial fixing after a slip's reset can pass 3 with a wrong subset, and the rigid-body
-//     check that would reject it is not done);
-//   - the mean of e^T P^-1 e over the others: 3, its standard error sqrt(6 / N_eff) with the
-//     multipath correlated over 60 s, N_eff = 3 baselines x 180 s / 120 s = 4.5 at the least:
-//     below 3 + 3 sqrt(6 / 4.5) = 6.5;
-//   - the fix rate at least 99 % (the target on the real pair).
-TEST(RinexSimulationBaselines, FixedBaselinesAtTheNoiseLevel) {
-  const RinexErrors errors{0.3, 0.002, 0.5, 0.003, 3};
-  const Scenario sc = rinex_scenario(180.0, errors, 5);
-  gnss::BaselineFilterOptions o;
-  o.weighting.phase_a_m = 0.0;
-  o.weighting.phase_b_m = std::hypot(errors.phase_sigma_m, errors.phase_multipath_m);
-  o.weighting.code_a_m = 0.0;
-  o.weighting.code_b_m = std::hypot(errors.code_sigma_m, errors.code_multipath_m);
-  const SimRun r = run_filter(sc, fresh_dir(), o);
-  const auto& epochs = r.run.epochs;
-  ASSERT_GE(epochs.size(), 179U);
+// epoch's true one and e^T P^-1 e is chi-square(3). A fixed baseline is counted wrong when
+// e^T P^-1 e exceeds the chi-square(3) 1e-6 quantile 30.7 (a wrong integer, a wavelength of
+// 19-25 cm in a DD, gives far more).
+struct Evaluation {
+  std::size_t epochs = 0, fixed = 0, right = 0, wrong = 0;
+  double mean_q = 0.0;
+  Eigen::Vector3d rms_m = Eigen::Vector3d::Zero(), rms_at_tag_m = Eigen::Vector3d::Zero();
+};
+
+Evaluation evaluate(const SimRun& r, const char* label) {
   constexpr double kChi2Bound = 30.7;
-  std::size_t fixed = 0, compared = 0, wrong = 0;
+  Evaluation ev;
+  ev.epochs = r.run.epochs.size();
   double sum_q = 0.0;
   Eigen::Vector3d sum_sq = Eigen::Vector3d::Zero(), sum_sq_tag = Eigen::Vector3d::Zero();
-  for (std::size_t k = 0; k < epochs.size(); ++k) {
-    const gnss::BaselineEpoch& e = epochs[k];
+  int rejections = 0;
+  for (const gnss::BaselineEpoch& e : r.run.epochs) {
+    rejections += e.rigid_body_rejections;
     if (!e.fixed) continue;
-    ++fixed;
+    ++ev.fixed;
     const std::string tag = format_iso(e.time, 3);
     const Reception& r1 = r.truth.at({tag, r.summary.antennas[0].name});
     const geodesy::Geodetic g = geodesy::geodetic_from_ecef(r1.x);
@@ -81,21 +72,22 @@ TEST(RinexSimulationBaselines, FixedBaselinesAtTheNoiseLevel) {
       if (!e.baseline_fixed[static_cast<std::size_t>(a - 1)]) continue;
       const std::string& name = r.summary.antennas[static_cast<std::size_t>(a)].name;
       const auto it = r.truth.find({tag, name});
-      ASSERT_NE(it, r.truth.end());
+      EXPECT_NE(it, r.truth.end());
+      if (it == r.truth.end()) continue;
       const Eigen::Vector3d b = e.fixed_ecef_m[static_cast<std::size_t>(a - 1)];
       const Eigen::Vector3d err = b - (it->second.x - r1.x);
       const Eigen::Matrix3d p = e.fixed_covariance_m2.block<3, 3>(3 * (a - 1), 3 * (a - 1));
       const double q = err.dot(p.llt().solve(err));
       if (q > kChi2Bound) {
-        ++wrong;
-        std::printf("wrong fix at %s, antenna %s: error ENU %.1f %.1f %.1f mm, e'P^-1 e %.0f, %d of %d ambiguities, "
-                    "ratio %.2f\n", tag.c_str(), name.c_str(), (enu * err).x() * 1e3, (enu * err).y() * 1e3,
-                    (enu * err).z() * 1e3, q, e.ambiguities_fixed, e.ambiguities, e.fixed_ratio);
+        ++ev.wrong;
+        std::printf("%s: wrong fix at %s, antenna %s: error ENU %.1f %.1f %.1f mm, e'P^-1 e %.0f, %d of %d "
+                    "ambiguities, ratio %.2f\n", label, tag.c_str(), name.c_str(), (enu * err).x() * 1e3,
+                    (enu * err).y() * 1e3, (enu * err).z() * 1e3, q, e.ambiguities_fixed, e.ambiguities, e.fixed_ratio);
         continue;
       }
       sum_q += q;
       sum_sq += (enu * err).cwiseAbs2();
-      ++compared;
+      ++ev.right;
       // Against the baseline at the tag instant (truth.csv's epoch): x(t) = x(t - dt) + v dt.
       const auto v1 = velocity(r.summary.antennas[0].name), va = velocity(name);
       if (v1 && va) {
@@ -104,21 +96,50 @@ TEST(RinexSimulationBaselines, FixedBaselinesAtTheNoiseLevel) {
       }
     }
   }
-  const double rate = static_cast<double>(fixed) / static_cast<double>(epochs.size());
-  const Eigen::Vector3d rms = (sum_sq / static_cast<double>(compared)).cwiseSqrt();
-  const Eigen::Vector3d rms_tag = (sum_sq_tag / static_cast<double>(compared)).cwiseSqrt();
-  const double mean_q = sum_q / static_cast<double>(compared);
-  std::printf("filter: %zu epochs, %zu fixed (%.2f %%), %zu fixed baselines right, %zu wrong; RMS error E %.2f N %.2f "
-              "U %.2f mm (against the baseline at the tag instant E %.2f N %.2f U %.2f mm); e'P^-1 e mean %.2f; slips "
-              "found %zu (lli %zu gf %zu doppler %zu outage %zu), injected %zu\n",
-              epochs.size(), fixed, 100.0 * rate, compared, wrong, rms.x() * 1e3, rms.y() * 1e3, rms.z() * 1e3,
-              rms_tag.x() * 1e3, rms_tag.y() * 1e3, rms_tag.z() * 1e3, mean_q,
-              r.run.counts.slips.lli + r.run.counts.slips.geometry_free + r.run.counts.slips.doppler,
-              r.run.counts.slips.lli, r.run.counts.slips.geometry_free, r.run.counts.slips.doppler,
-              r.run.counts.slips.outage, r.summary.rinex.slips.size());
-  EXPECT_GE(rate, 0.99);
-  EXPECT_LE(static_cast<double>(wrong), 0.01 * static_cast<double>(compared + wrong));
-  EXPECT_LT(mean_q, 3.0 + 3.0 * std::sqrt(6.0 / 4.5));
+  const double n = static_cast<double>(ev.right);
+  ev.mean_q = sum_q / n;
+  ev.rms_m = (sum_sq / n).cwiseSqrt();
+  ev.rms_at_tag_m = (sum_sq_tag / n).cwiseSqrt();
+  const gnss::SlipCounts& c = r.run.counts.slips;
+  std::printf("%s: %zu epochs, %zu fixed (%.2f %%), %zu fixed baselines right, %zu wrong, %d candidate sets refused "
+              "by the rigid body; RMS error E %.2f N %.2f U %.2f mm (against the baseline at the tag instant E %.2f "
+              "N %.2f U %.2f mm); e'P^-1 e mean %.2f; slips found %zu (lli %zu gf %zu doppler %zu outage %zu), "
+              "injected %zu\n",
+              label, ev.epochs, ev.fixed, 100.0 * static_cast<double>(ev.fixed) / static_cast<double>(ev.epochs),
+              ev.right, ev.wrong, rejections, ev.rms_m.x() * 1e3, ev.rms_m.y() * 1e3, ev.rms_m.z() * 1e3,
+              ev.rms_at_tag_m.x() * 1e3, ev.rms_at_tag_m.y() * 1e3, ev.rms_at_tag_m.z() * 1e3, ev.mean_q,
+              c.lli + c.geometry_free + c.doppler, c.lli, c.geometry_free, c.doppler, c.outage,
+              r.summary.rinex.slips.size());
+  return ev;
+}
+
+gnss::BaselineFilterOptions weighted_as(const RinexErrors& errors) {
+  gnss::BaselineFilterOptions o;
+  o.weighting.phase_a_m = 0.0;
+  o.weighting.phase_b_m = std::hypot(errors.phase_sigma_m, errors.phase_multipath_m);
+  o.weighting.code_a_m = 0.0;
+  o.weighting.code_b_m = std::hypot(errors.code_sigma_m, errors.code_multipath_m);
+  return o;
+}
+
+const RinexErrors kAllErrors{0.3, 0.002, 0.5, 0.003, 3};
+
+// Acceptance by the ratio test alone. Bounds:
+//   - the fix rate at least 99 % (the target on the real pair);
+//   - at most 1 % of the fixed baselines wrong: partial fixing after a slip's reset can pass
+//     the ratio 3 with a wrong subset (it does here once, at 08:22:06, A3 5 cm off; with the
+//     surveyed hull as BaselineFilterOptions::rigid_body, sigma 5 mm, the rigid-body test
+//     passes that set too, so it is not run here);
+//   - the mean of e^T P^-1 e over the right ones: 3, its standard error sqrt(6 / N_eff) with
+//     the multipath correlated over 60 s, N_eff = 3 baselines x 180 s / 120 s = 4.5 at the
+//     least: below 3 + 3 sqrt(6 / 4.5) = 6.5.
+TEST(RinexSimulationBaselines, FixedBaselinesAtTheNoiseLevel) {
+  const Scenario sc = rinex_scenario(180.0, kAllErrors, 5);
+  const Evaluation ev = evaluate(run_filter(sc, fresh_dir(), weighted_as(kAllErrors)), "ratio test");
+  ASSERT_GE(ev.epochs, 179U);
+  EXPECT_GE(static_cast<double>(ev.fixed), 0.99 * static_cast<double>(ev.epochs));
+  EXPECT_LE(static_cast<double>(ev.wrong), 0.01 * static_cast<double>(ev.right + ev.wrong));
+  EXPECT_LT(ev.mean_q, 3.0 + 3.0 * std::sqrt(6.0 / 4.5));
 }
 
 // Slips without noise or multipath: nothing else moves the geometry-free combination (the
