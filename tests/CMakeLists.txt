@@ -43,7 +43,7 @@ attcal_test(io_sensor_test SOURCES io/sensor_vectors_test.cpp io/sensor_real_tes
             io/sensor_time_test.cpp io/sensor_csv_test.cpp io/sensor_correct_test.cpp io/logger_clock_test.cpp
             LIBS attcal::io)
 attcal_test(trial_test SOURCES trial/epoch_assembly_test.cpp trial/attitude_run_test.cpp
-            trial/output_file_test.cpp
+            trial/output_file_test.cpp trial/raw_gnss_test.cpp
             LIBS attcal::trial)
 attcal_test(io_stream_test SOURCES io/stream_readers_test.cpp LIBS attcal::io GeographicLib::GeographicLib)
 attcal_test(trial_stream_test SOURCES trial/trial_stream_test.cpp trial/vessel_speed_test.cpp

@@ -2,6 +2,7 @@
 #include "attcal/io/position_stream.hpp"
 
 #include <optional>
+#include <stdexcept>
 
 #include "attcal/io/text_file.hpp"
 #include "position_line_reader.hpp"
@@ -22,8 +23,9 @@ std::unique_ptr<detail::PositionLineReader> make_reader(const std::string& path,
     case GnssFormat::rtklib_pos: return detail::make_rtklib_pos_reader(path, options);
     case GnssFormat::nmea: return detail::make_nmea_positions_reader(path, options);
     case GnssFormat::csv: return detail::make_position_csv_reader(path, options);
+    case GnssFormat::rinex: break;
   }
-  return detail::make_rtklib_pos_reader(path, options);
+  throw std::logic_error("position stream: " + path + " is RINEX observations, not positions (trial/raw_gnss.hpp)");
 }
 
 }  // namespace

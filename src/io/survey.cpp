@@ -2,6 +2,7 @@
 #include "attcal/io/survey.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <initializer_list>
 #include <stdexcept>
@@ -192,9 +193,9 @@ void read_antennas(const TableReader& t, Survey& s) {
                                                          other.name + "' (1 mm apart or less)");
       }
     }
-    const auto positions = a.string("positions");
-    if (!positions) throw InputError(s.path, a.line(), "antenna '" + antenna.name + "' needs positions = \"file\"");
-    antenna.positions = resolve(s.dir, *positions);
+    // Which of the two a format needs is checked once [gnss] is read (check_antenna_files).
+    if (const auto positions = a.string("positions")) antenna.positions = resolve(s.dir, *positions);
+    if (const auto observations = a.string("observations")) antenna.observations = resolve(s.dir, *observations);
     s.antennas.push_back(std::move(antenna));
   }
   if (s.antennas.size() < 3) {
@@ -203,11 +204,27 @@ void read_antennas(const TableReader& t, Survey& s) {
   }
 }
 
+/// The strings of an array key; `what` names their kind in the error.
+std::vector<std::string> read_strings(const TableReader& t, std::string_view key, const char* what) {
+  std::vector<std::string> out;
+  if (const toml::array* list = t.array(key)) {
+    for (const toml::node& n : *list) {
+      if (!n.is_string()) throw InputError(t.file(), t.line_of(key), t.where() + "." + std::string(key) + " must be " + what);
+      out.push_back(n.as_string()->get());
+    }
+  }
+  return out;
+}
+
 void read_gnss(const TableReader& t, Survey& s) {
   t.allow();
   GnssSection& g = s.gnss;
+  g.line = t.line();
   g.format = t.choice("format", g.format,
-                      {{"rtklib-pos", GnssFormat::rtklib_pos}, {"nmea", GnssFormat::nmea}, {"csv", GnssFormat::csv}});
+                      {{"rtklib-pos", GnssFormat::rtklib_pos},
+                       {"nmea", GnssFormat::nmea},
+                       {"csv", GnssFormat::csv},
+                       {"rinex", GnssFormat::rinex}});
   g.min_quality = t.choice("min_quality", g.min_quality,
                            {{"fix", PositionQuality::fixed}, {"float", PositionQuality::floating}});
   g.max_time_offset_s = t.checked("max_time_offset_s", g.max_time_offset_s);
@@ -215,6 +232,71 @@ void read_gnss(const TableReader& t, Survey& s) {
                           {{"correlated", BaselineCovariance::correlated}, {"independent", BaselineCovariance::independent}});
   g.sigma_floor_m = t.checked("sigma_floor_m", g.sigma_floor_m);
   if (t.has("date")) g.date = parse_date(t, "date");
+
+  // The raw-observation keys: with format = "rinex" only.
+  if (g.format != GnssFormat::rinex) {
+    for (const SurveyKey& k : t.section().keys) {
+      const std::string_view key = k.name;
+      if (k.rinex_only && t.has(key)) {
+        throw InputError(s.path, t.line_of(key),
+                         "[gnss]." + std::string(key) + " is for format = \"rinex\" (raw observations) only");
+      }
+    }
+    return;
+  }
+  for (const std::string& file : read_strings(t, "navigation", "file names")) g.navigation.push_back(resolve(s.dir, file));
+  if (g.navigation.empty()) {
+    throw InputError(s.path, t.has("navigation") ? t.line_of("navigation") : t.line(),
+                     "[gnss] format = \"rinex\" needs navigation = [\"file\", ...] (broadcast navigation)");
+  }
+  g.elevation_mask_deg = t.checked("elevation_mask_deg", g.elevation_mask_deg);
+  if (const auto systems = t.string("systems")) {
+    if (systems->empty()) throw InputError(s.path, t.line_of("systems"), "[gnss].systems names no system");
+    for (const char c : *systems) {
+      if (c == 'R') {
+        throw InputError(s.path, t.line_of("systems"),
+                         "[gnss].systems: 'R': GLONASS is not supported (FDMA double differences need its "
+                         "inter-frequency biases)");
+      }
+      if (std::string_view("GECJI").find(c) == std::string_view::npos) {
+        throw InputError(s.path, t.line_of("systems"),
+                         "[gnss].systems: '" + std::string(1, c) + "' is not one of G E C J I");
+      }
+    }
+    g.systems = *systems;
+  }
+  g.signals = read_strings(t, "signals", "signal codes such as \"G1C\"");
+  for (const std::string& code : g.signals) {
+    // A RINEX 3 signal with its system: letter, band digit, tracking attribute ("G1C", "E5Q").
+    const bool shape = code.size() == 3 && std::string_view("GECJI").find(code[0]) != std::string_view::npos &&
+                       code[1] >= '1' && code[1] <= '9' && std::isalpha(static_cast<unsigned char>(code[2]));
+    if (!shape) {
+      throw InputError(s.path, t.line_of("signals"),
+                       "[gnss].signals: \"" + code + "\" is not a signal code such as \"G1C\" (system G E C J I, band, "
+                       "attribute)");
+    }
+  }
+  g.kinematic = t.choice("motion", true, {{"kinematic", true}, {"static", false}});
+  g.ratio_threshold = t.checked("ratio_threshold", g.ratio_threshold);
+  g.rigid_body = t.boolean("rigid_body").value_or(g.rigid_body);
+}
+
+/// Each antenna names the file its [gnss] format needs, and not the other one.
+void check_antenna_files(Survey& s) {
+  const bool rinex = s.gnss.format == GnssFormat::rinex;
+  for (const SurveyAntenna& a : s.antennas) {
+    const std::string who = "antenna '" + a.name + "'";
+    if (rinex && a.observations.empty()) {
+      throw InputError(s.path, a.line, who + " needs observations = \"file\" ([gnss] format is \"rinex\")");
+    }
+    if (rinex && !a.positions.empty()) {
+      throw InputError(s.path, a.line, who + ": positions = is for position formats; [gnss] format is \"rinex\"");
+    }
+    if (!rinex && !a.observations.empty()) {
+      throw InputError(s.path, a.line, who + ": observations = needs [gnss] format = \"rinex\"");
+    }
+    if (!rinex && a.positions.empty()) throw InputError(s.path, a.line, who + " needs positions = \"file\"");
+  }
 }
 
 void read_adjustment(const TableReader& t, Survey& s) {
@@ -363,6 +445,7 @@ Survey parse_survey(std::string_view text, const std::string& path) {
     read_antennas(*antennas, s);
   }
   if (const auto gnss = top.table("gnss")) read_gnss(*gnss, s);
+  check_antenna_files(s);
   if (const auto adjustment = top.table("adjustment")) read_adjustment(*adjustment, s);
   if (const auto sensor = top.table("sensor")) read_sensor(*sensor, s);
   if (const auto output = top.table("output")) {

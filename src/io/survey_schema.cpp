@@ -35,6 +35,12 @@ SurveyKey optional(std::string_view name, SurveyValue value, std::string_view me
   return {name, value, false, "", meaning, std::nullopt, {}};
 }
 
+/// `key`, allowed with [gnss] format = "rinex" only.
+SurveyKey rinex(SurveyKey key) {
+  key.rinex_only = true;
+  return key;
+}
+
 SurveyKey angles(std::string_view name, std::string_view default_text, std::string_view meaning) {
   return {name, V::table, false, default_text, meaning, std::nullopt, {}};
 }
@@ -71,7 +77,7 @@ std::vector<SurveySection> make_schema() {
                {optional("antennas", V::table,
                          "the antennas and their surveyed body-frame coordinates (required unless the survey has "
                          "[reference])"),
-                optional("gnss", V::table, "the antennas' position files"),
+                optional("gnss", V::table, "the antennas' GNSS files: positions, or raw RINEX observations"),
                 optional("adjustment", V::table, "the Gauss-Helmert adjustment and its tests"),
                 optional("sensor", V::table, "the attitude sensor's log (required by `attcal run` and `attcal correct`)"),
                 optional("reference", V::table,
@@ -91,12 +97,16 @@ std::vector<SurveySection> make_schema() {
   s.push_back({"antennas.antenna",
                {required("name", V::string, "unique name, used in reports (`A1`)"),
                 required("xyz_m", V::xyz, "surveyed BF coordinates, metres (antennas 1 mm apart or less are an error)"),
-                required("positions", V::path, "the antenna's position file")}});
+                optional("positions", V::path, "the antenna's position file (required unless [gnss] format is `rinex`)"),
+                optional("observations", V::path,
+                         "the antenna's RINEX observation file (2.1x or 3.0x; required with [gnss] format `rinex`, an "
+                         "error otherwise)")}});
 
   s.push_back({"gnss",
-               {word("format", {"rtklib-pos", "nmea", "csv"}, "\"rtklib-pos\"",
+               {word("format", {"rtklib-pos", "nmea", "csv", "rinex"}, "\"rtklib-pos\"",
                      "`rtklib-pos` (any RTKLIB `.pos` form), `nmea` (GGA + GST, ZDA for dates), `csv` "
-                     "(`docs/formats/position-csv.md`)"),
+                     "(`docs/formats/position-csv.md`), `rinex` (raw observations: the carrier-phase baselines are "
+                     "computed, `docs/gnss.md`)"),
                 word("min_quality", {"fix", "float"}, "\"fix\"",
                      "`fix` or `float`: worse epochs are rejected and counted"),
                 number("max_time_offset_s", closed(0.0, 0.5), "0.005",
@@ -107,7 +117,22 @@ std::vector<SurveySection> make_schema() {
                 number("sigma_floor_m", open_low(0.0, 1.0), "0.001",
                        "standard deviations below it (RTKLIB prints 0.0000 for fixed solutions) are raised to it "
                        "and counted, metres"),
-                optional("date", V::date, "UTC date for NMEA files without ZDA")}});
+                optional("date", V::date, "UTC date for NMEA files without ZDA"),
+                rinex({"navigation", V::paths, false, "", "`rinex`: the broadcast navigation files (RINEX 3 mixed, "
+                       "or 2 GPS), required", std::nullopt, {}}),
+                rinex(number("elevation_mask_deg", closed(0.0, 89.9), "15", "`rinex`: elevation mask, degrees")),
+                rinex({"systems", V::string, false, "\"GECJ\"",
+                       "`rinex`: satellite systems by RINEX letter, of `G` GPS, `E` Galileo, `C` BeiDou, `J` QZSS, `I` "
+                       "NavIC (GLONASS is not supported)", std::nullopt, {}}),
+                rinex({"signals", V::strings, false, "", "`rinex`: the signals used, RINEX codes with the system "
+                       "letter (`[\"G1C\", \"E1C\"]`); default every signal with code and phase", std::nullopt, {}}),
+                rinex(word("motion", {"kinematic", "static"}, "\"kinematic\"",
+                           "`rinex`: `kinematic` (the vessel moves) or `static` (the antennas stand still, e.g. at "
+                           "the dock)")),
+                rinex(number("ratio_threshold", closed(1.0, 1000.0), "3", "`rinex`: LAMBDA's ratio test of the integers")),
+                rinex(flag("rigid_body", "true",
+                           "`rinex`: integers are accepted only when the fixed baselines have the shape of the "
+                           "surveyed antennas (chi-square test, `docs/gnss.md`)"))}});
 
   s.push_back({"adjustment",
                {number("significance", open_low(0.0, 0.5), "0.05", "global chi-square test of each epoch"),
@@ -205,6 +230,7 @@ std::string type_text(const SurveyKey& k, const SurveySection& section) {
     }
     case V::tables: return "array of tables";
     case V::paths: return "array of strings (paths)";
+    case V::strings: return "array of strings";
   }
   return "";
 }

@@ -103,6 +103,7 @@ std::string_view gnss_format(io::GnssFormat f) {
     case io::GnssFormat::rtklib_pos: return "RTKLIB .pos";
     case io::GnssFormat::nmea: return "NMEA GGA/GST";
     case io::GnssFormat::csv: return "CSV";
+    case io::GnssFormat::rinex: return "RINEX observations";
   }
   return "";
 }
@@ -179,10 +180,19 @@ std::string trial_section(const HtmlReportInput& in) {
     fmt::format_to(o, "<tr><th scope=\"row\">{}</th><td>{}</td></tr>\n", k, v);
   };
   row("survey file", "<code>" + escape(sv.path) + "</code>");
-  row("GNSS positions", fmt::format("{}, minimum quality {}, {} baseline covariance, epochs matched within {:g} ms",
-                                    gnss_format(sv.gnss.format), to_string(sv.gnss.min_quality),
-                                    sv.gnss.covariance == io::BaselineCovariance::correlated ? "correlated" : "independent",
-                                    sv.gnss.max_time_offset_s * 1e3));
+  if (sv.gnss.format == io::GnssFormat::rinex) {
+    row("GNSS baselines",
+        fmt::format("{}: carrier-phase baselines from antenna 1 in one filter ({}, elevation mask {:g}&deg;, systems {}), "
+                    "LAMBDA ratio {:g}{}, their joint covariance; minimum quality {}",
+                    gnss_format(sv.gnss.format), sv.gnss.kinematic ? "kinematic" : "static", sv.gnss.elevation_mask_deg,
+                    escape(sv.gnss.systems), sv.gnss.ratio_threshold,
+                    sv.gnss.rigid_body ? " and the rigid-body test" : "", to_string(sv.gnss.min_quality)));
+  } else {
+    row("GNSS positions", fmt::format("{}, minimum quality {}, {} baseline covariance, epochs matched within {:g} ms",
+                                      gnss_format(sv.gnss.format), to_string(sv.gnss.min_quality),
+                                      sv.gnss.covariance == io::BaselineCovariance::correlated ? "correlated" : "independent",
+                                      sv.gnss.max_time_offset_s * 1e3));
+  }
   if (sv.sensor) {
     const io::SensorSection& s = *sv.sensor;
     row("attitude sensor", fmt::format("{} ({}, stamps in {})", html::file(s.file, sv.dir), sensor_format(s.format),

@@ -4,6 +4,7 @@ attcal_module(trial
     epoch_observations.cpp
     solve_epoch.cpp
     attitude_run.cpp
+    raw_gnss.cpp
     accounting.cpp
     outputs.cpp
     trial_run.cpp
@@ -11,4 +12,4 @@ attcal_module(trial
     reference_outputs.cpp
     trial_stream.cpp
     vessel_speed.cpp
-  DEPS attcal::io attcal::report attcal::calibration attcal::attitude attcal::geodesy attcal::time attcal::core)
+  DEPS attcal::io attcal::gnss attcal::report attcal::calibration attcal::attitude attcal::geodesy attcal::time attcal::core)

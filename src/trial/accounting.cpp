@@ -18,7 +18,7 @@ std::vector<report::InputAccount> position_accounts(const AttitudeRun& run) {
   for (std::size_t i = 0; i < run.positions.size(); ++i) {
     const io::PositionLog& log = run.positions[i];
     report::InputAccount a;
-    a.role = "positions " + run.geometry.names[i];
+    a.role = (run.baselines ? "observations " : "positions ") + run.geometry.names[i];
     a.file = log.source;
     a.lines = log.data_lines;
     a.rejected = log.rejected;

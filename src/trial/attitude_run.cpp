@@ -6,6 +6,7 @@
 #include "attcal/io/position_csv.hpp"
 #include "attcal/io/rtklib_pos.hpp"
 #include "attcal/trial/epoch_assembly.hpp"
+#include "attcal/trial/raw_gnss.hpp"
 #include "trial_steps.hpp"
 
 namespace attcal::trial {
@@ -30,6 +31,7 @@ io::PositionLog read_positions(const std::string& path, const io::GnssSection& g
     case io::GnssFormat::rtklib_pos: return io::read_rtklib_pos(path, options);
     case io::GnssFormat::nmea: return io::read_nmea_positions(path, options);
     case io::GnssFormat::csv: return io::read_position_csv(path, options);
+    case io::GnssFormat::rinex: break;  // no position file: run_raw_attitude
   }
   return {};
 }
@@ -87,6 +89,7 @@ AttitudeRun solve_attitude(std::vector<io::PositionLog> positions, const Antenna
 }
 
 AttitudeRun run_attitude(const io::Survey& survey) {
+  if (survey.gnss.format == io::GnssFormat::rinex) return run_raw_attitude(survey);
   std::vector<io::PositionLog> logs;
   for (const io::SurveyAntenna& a : survey.antennas) logs.push_back(read_positions(a.positions, survey.gnss));
   return solve_attitude(std::move(logs), antenna_geometry(survey), solve_options(survey), survey.gnss.max_time_offset_s);

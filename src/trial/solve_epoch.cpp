@@ -35,14 +35,8 @@ attitude::EpochAttitude solve_epoch(const GnssEpoch& epoch, const AntennaGeometr
   while (true) {
     const int n = static_cast<int>(use.size());
     if (n < 3) return rejected(epoch, kTooFewAntennas, n);
-    std::vector<const io::PositionRecord*> records;
-    std::vector<Eigen::Vector3d> bf;
-    for (std::size_t a : use) {
-      records.push_back(epoch.antenna[a]);
-      bf.push_back(geometry.bf_m[a]);
-    }
-    const attitude::GaussHelmertSolution s = attitude::solve_gauss_helmert(
-        epoch_observations(records, bf, geometry.survey_sigma_m, options.covariance), options.adjustment);
+    const attitude::GaussHelmertSolution s =
+        attitude::solve_gauss_helmert(epoch_observations(epoch, use, geometry, options.covariance), options.adjustment);
     // A rejection names its reason; an adjustment that stopped without converging (maximum
     // iterations, a non-finite iterate) has rejection none, so it must not take that text ("ok").
     if (s.rejection != attitude::Rejection::none) return rejected(epoch, attitude::to_string(s.rejection), n);

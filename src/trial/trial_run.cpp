@@ -7,6 +7,7 @@
 #include "attcal/trial/accounting.hpp"
 #include "attcal/trial/epoch_assembly.hpp"
 #include "attcal/trial/epoch_observations.hpp"
+#include "attcal/trial/raw_gnss.hpp"
 #include "trial_steps.hpp"
 
 #include <algorithm>
@@ -55,13 +56,7 @@ Eigen::MatrixXd epoch_survey_sensitivity(const GnssEpoch& g, const attitude::Epo
     use.push_back(a);
   }
   if (use.size() != static_cast<std::size_t>(e.antennas) || use.empty() || use.front() != 0) return {};
-  std::vector<const io::PositionRecord*> records;
-  std::vector<Eigen::Vector3d> bf;
-  for (std::size_t a : use) {
-    records.push_back(g.antenna[a]);
-    bf.push_back(geometry.bf_m[a]);
-  }
-  const attitude::EpochObservations obs = epoch_observations(records, bf, geometry.survey_sigma_m, solve.covariance);
+  const attitude::EpochObservations obs = epoch_observations(g, use, geometry, solve.covariance);
   const Eigen::MatrixXd j = calibration::survey_sensitivity(obs, attitude::to_paper(e.attitude));
   Eigen::MatrixXd full = Eigen::MatrixXd::Zero(3, static_cast<Eigen::Index>(3 * (geometry.bf_m.size() - 1)));
   for (std::size_t p = 1; p < use.size(); ++p) {
@@ -137,7 +132,8 @@ void complete_comparison(TrialRun& run, std::span<const attitude::AttitudeSample
 
 std::vector<Eigen::MatrixXd> survey_sensitivities(const AttitudeRun& run, const SurveyErrorModel& model) {
   std::vector<Eigen::MatrixXd> out;
-  const AssembledEpochs assembled = assemble_epochs(run.positions, model.max_time_offset_s);
+  AssembledEpochs assembled = assemble_epochs(run.positions, model.max_time_offset_s);
+  attach_baseline_covariances(assembled, run);
   const bool rebuildable = assembled.epochs.size() == run.epochs.size();
   for (std::size_t i = 0; i < run.epochs.size(); ++i) {
     const attitude::EpochAttitude& e = run.epochs[i];

@@ -433,7 +433,8 @@ class StreamedRun {
 }  // namespace
 
 TrialRun stream_trial(const io::Survey& survey, const StreamOptions& options) {
-  if (!survey.sensor) return run_trial(survey);
+  // Raw observations go through the carrier-phase filter epoch by epoch (raw_gnss.hpp).
+  if (!survey.sensor || survey.gnss.format == io::GnssFormat::rinex) return run_trial(survey);
   try {
     return StreamedRun(survey, options, true).run();
   } catch (const TimesGoBack&) {
@@ -443,6 +444,7 @@ TrialRun stream_trial(const io::Survey& survey, const StreamOptions& options) {
 }
 
 AttitudeRun stream_attitude(const io::Survey& survey, const StreamOptions& options) {
+  if (survey.gnss.format == io::GnssFormat::rinex) return run_attitude(survey);
   try {
     return StreamedRun(survey, options, false).run().attitude;
   } catch (const TimesGoBack&) {

@@ -43,6 +43,7 @@ PositionLog read_whole(const std::string& path, GnssFormat format, const Positio
     case GnssFormat::rtklib_pos: return read_rtklib_pos(path, o);
     case GnssFormat::nmea: return read_nmea_positions(path, o);
     case GnssFormat::csv: return read_position_csv(path, o);
+    case GnssFormat::rinex: break;  // observations, not positions
   }
   return {};
 }

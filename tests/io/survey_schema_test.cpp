@@ -64,6 +64,17 @@ std::string survey_text(const Lines& extra, std::map<std::string, std::size_t>* 
     }
     return t.str();
   }
+  // Raw observations when [gnss] sets format = "rinex" or a key of that format alone: the
+  // antennas name observation files and [gnss] has the format and a navigation file.
+  const auto gnss_lines = extra.find("gnss");
+  bool rinex = false, has_format = false, has_navigation = false;
+  for (const std::string& l : gnss_lines == extra.end() ? std::vector<std::string>{} : gnss_lines->second) {
+    const std::string key = l.substr(0, l.find(' '));
+    has_format = has_format || key == "format";
+    has_navigation = has_navigation || key == "navigation";
+    rinex = rinex || l == "format = \"rinex\"";
+    for (const SurveyKey& k : survey_section("gnss").keys) rinex = rinex || (k.rinex_only && k.name == key);
+  }
   put("[antennas]");
   put_extra("antennas");
   const char* antennas[3][2] = {{"A1", "[0, 0, 0]"}, {"A2", "[0.2, 14.4, 0]"}, {"A3", "[15.1, 0.1, -0.1]"}};
@@ -71,12 +82,14 @@ std::string survey_text(const Lines& extra, std::map<std::string, std::size_t>* 
     put("[[antennas.antenna]]");
     put(std::string("name = \"") + antennas[i][0] + "\"");
     put(std::string("xyz_m = ") + antennas[i][1]);
-    put(std::string("positions = \"") + antennas[i][0] + ".pos\"");
+    put(std::string(rinex ? "observations = \"" : "positions = \"") + antennas[i][0] + (rinex ? ".obs\"" : ".pos\""));
     if (i == 0) put_extra("antennas.antenna");
   }
   for (const std::string section : {"gnss", "adjustment", "output", "soundings"}) {
     if (!extra.count(section)) continue;
     put("[" + section + "]");
+    if (section == "gnss" && rinex && !has_format) put("format = \"rinex\"");
+    if (section == "gnss" && rinex && !has_navigation) put("navigation = [\"brdc.nav\"]");
     put_extra(section);
   }
   put_sensor();
@@ -98,6 +111,7 @@ bool generic(const SurveySection& s) { return !s.name.empty() && s.name != "ante
 Survey without_lines(Survey s) {
   s.last_line = 0;
   for (SurveyAntenna& a : s.antennas) a.line = 0;
+  s.gnss.line = 0;
   if (s.plan) s.plan->line = 0;
   return s;
 }
@@ -115,7 +129,9 @@ TEST(SurveySchema, DocumentedDefaultsAreTheParsersDefaults) {
   // [reference] in a survey of its own (it excludes [antennas], [gnss], [adjustment], [plan]).
   const Survey bare = parse_survey(survey_text({}), "s.toml");
   const Survey bare_reference = parse_survey(survey_text({{"reference", {}}}), "s.toml");
-  Lines defaults, reference_defaults{{"reference", {}}};
+  // The raw-observation keys in a survey of that format.
+  const Survey bare_rinex = parse_survey(survey_text({{"gnss", {"format = \"rinex\""}}}), "s.toml");
+  Lines defaults, reference_defaults{{"reference", {}}}, rinex_defaults;
   int written = 0;
   for (const SurveySection& s : survey_schema()) {
     if (!generic(s)) continue;
@@ -123,7 +139,7 @@ TEST(SurveySchema, DocumentedDefaultsAreTheParsersDefaults) {
       if (k.required || k.default_text.empty()) continue;
       // A sub-table's keys are written in their own section, its inline form is checked below.
       if (k.value == SurveyValue::table) continue;
-      Lines& into = s.name == "reference" ? reference_defaults : defaults;
+      Lines& into = s.name == "reference" ? reference_defaults : k.rinex_only ? rinex_defaults : defaults;
       into[std::string(s.name)].push_back(std::string(k.name) + " = " + std::string(k.default_text));
       ++written;
     }
@@ -134,6 +150,9 @@ TEST(SurveySchema, DocumentedDefaultsAreTheParsersDefaults) {
   EXPECT_TRUE(without_lines(with) == without_lines(bare)) << survey_text(defaults);
   const Survey with_reference = parse_survey(survey_text(reference_defaults), "s.toml");
   EXPECT_TRUE(without_lines(with_reference) == without_lines(bare_reference)) << survey_text(reference_defaults);
+  EXPECT_EQ(rinex_defaults["gnss"].size(), 5u);
+  const Survey with_rinex = parse_survey(survey_text(rinex_defaults), "s.toml");
+  EXPECT_TRUE(without_lines(with_rinex) == without_lines(bare_rinex)) << survey_text(rinex_defaults);
 
   // The inline forms the parent keys document.
   Lines inline_tables;
@@ -280,9 +299,10 @@ TEST(SurveySchema, RequiredKeysAreRequired) {
       EXPECT_THROW(parse_survey(text, "s.toml"), InputError) << s.title() << " " << k.name;
     }
   }
-  // antenna, its name, xyz_m and positions, sensor file, reference file, plan sigmas; [antennas]
-  // itself is required unless there is a [reference] (Survey.AntennasOrReference).
-  EXPECT_EQ(required, 7);
+  // antenna, its name and xyz_m, sensor file, reference file, plan sigmas; [antennas] itself is
+  // required unless there is a [reference] (Survey.AntennasOrReference), an antenna's positions
+  // or observations as its [gnss] format says (Survey.RawObservations).
+  EXPECT_EQ(required, 6);
 }
 
 TEST(SurveySchema, ReferenceDocumentShowsTheDefinitions) {

@@ -111,6 +111,63 @@ TEST(Survey, ErrorsNameFileLineAndWhat) {
   expect_error("[gnss]\n", "s.toml: no [antennas] section");
 }
 
+// The paper's survey with raw observations: [gnss] format = "rinex", one observation file per
+// antenna and the navigation files (design.md).
+std::string rinex_survey() {
+  std::string t = kPaperSurvey;
+  for (const char* name : {"gnss/A1", "gnss/A2", "/abs/A3"}) {
+    const std::string from = std::string("positions = \"") + name + ".pos\"";
+    t.replace(t.find(from), from.size(), std::string("observations = \"") + name + ".obs\"");
+  }
+  const std::string format = "format = \"rtklib-pos\"";
+  t.replace(t.find(format), format.size(),
+            "format = \"rinex\"\nnavigation = [\"nav/brdc.nav\", \"/abs/glo.nav\"]\nsystems = \"GE\"\n"
+            "signals = [\"G1C\", \"E1C\"]\nmotion = \"static\"\nelevation_mask_deg = 10\nratio_threshold = 2.5\n"
+            "rigid_body = false");
+  return t;
+}
+
+TEST(Survey, RawObservations) {
+  const Survey s = parse_survey(rinex_survey(), "dir/s.toml");
+  EXPECT_EQ(s.gnss.format, GnssFormat::rinex);
+  EXPECT_EQ(s.antennas[0].observations, "dir/gnss/A1.obs");
+  EXPECT_EQ(s.antennas[2].observations, "/abs/A3.obs");
+  EXPECT_TRUE(s.antennas[0].positions.empty());
+  EXPECT_EQ(s.gnss.navigation, (std::vector<std::string>{"dir/nav/brdc.nav", "/abs/glo.nav"}));
+  EXPECT_EQ(s.gnss.systems, "GE");
+  EXPECT_EQ(s.gnss.signals, (std::vector<std::string>{"G1C", "E1C"}));
+  EXPECT_FALSE(s.gnss.kinematic);
+  EXPECT_EQ(s.gnss.elevation_mask_deg, 10.0);
+  EXPECT_EQ(s.gnss.ratio_threshold, 2.5);
+  EXPECT_FALSE(s.gnss.rigid_body);
+  EXPECT_EQ(s.gnss.line, 21u);
+}
+
+TEST(Survey, RawObservationErrorsNameTheLine) {
+  auto with = [](const std::string& from, const std::string& to) {
+    std::string t = rinex_survey();
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  // Each antenna names the file its format needs.
+  expect_error(with("observations = \"gnss/A2.obs\"", "observations = \"gnss/A2.obs\"\npositions = \"gnss/A2.pos\""),
+               "s.toml:11: antenna 'A2': positions = is for position formats; [gnss] format is \"rinex\"");
+  expect_error(with("observations = \"gnss/A2.obs\"", ""), "s.toml:11: antenna 'A2' needs observations = \"file\"");
+  std::string positions = kPaperSurvey;
+  positions.replace(positions.find("positions = \"gnss/A1.pos\""), 25, "observations = \"gnss/A1.obs\"");
+  expect_error(positions, "s.toml:6: antenna 'A1': observations = needs [gnss] format = \"rinex\"");
+  // The raw-observation keys belong to that format.
+  std::string stray = kPaperSurvey;
+  stray.replace(stray.find("min_quality"), 0, "elevation_mask_deg = 10\n");
+  expect_error(stray, "s.toml:23: [gnss].elevation_mask_deg is for format = \"rinex\" (raw observations) only");
+  expect_error(with("navigation = [\"nav/brdc.nav\", \"/abs/glo.nav\"]\n", ""),
+               "s.toml:21: [gnss] format = \"rinex\" needs navigation");
+  expect_error(with("systems = \"GE\"", "systems = \"GR\""), "s.toml:24: [gnss].systems: 'R': GLONASS is not supported");
+  expect_error(with("systems = \"GE\"", "systems = \"GX\""), "s.toml:24: [gnss].systems: 'X' is not one of G E C J I");
+  expect_error(with("\"E1C\"]", "\"L1C\"]"), "s.toml:25: [gnss].signals: \"L1C\" is not a signal code");
+  expect_error(with("\"E1C\"]", "1]"), "s.toml:25: [gnss].signals must be signal codes");
+}
+
 TEST(Survey, TwoAntennasAreNotEnough) {
   const std::string text = R"([antennas]
 [[antennas.antenna]]

@@ -21,13 +21,16 @@ struct SurveyAntenna {
   /// Surveyed coordinates in the paper's BF frame (x starboard, y forward, z up), metres,
   /// whatever frame the file states (converted here).
   Eigen::Vector3d xyz_m = Eigen::Vector3d::Zero();
-  std::string positions;  ///< resolved path of the antenna's position file (gnss.format != rinex)
+  std::string positions;     ///< resolved path of the antenna's position file (gnss.format != rinex)
+  std::string observations;  ///< resolved path of its RINEX observation file (gnss.format == rinex)
   std::size_t line = 0;   ///< line of the antenna's table in the survey file
 
   bool operator==(const SurveyAntenna&) const = default;
 };
 
-enum class GnssFormat { rtklib_pos, nmea, csv };
+/// What the antennas' GNSS files are: positions (RTKLIB .pos, NMEA, CSV), or raw RINEX
+/// observations from which the carrier-phase baselines are computed (trial/raw_gnss.hpp).
+enum class GnssFormat { rtklib_pos, nmea, csv, rinex };
 
 /// How the per-antenna position covariances combine into the baselines' covariance.
 enum class BaselineCovariance {
@@ -46,6 +49,17 @@ struct GnssSection {
   double sigma_floor_m = 0.001;
   /// UTC date for NMEA files without ZDA.
   std::optional<CalendarTime> date;
+
+  // format = rinex only: the carrier-phase baselines (gnss/baseline_filter.hpp).
+  std::vector<std::string> navigation;  ///< resolved paths of the broadcast navigation files
+  double elevation_mask_deg = 15.0;     ///< [0, 90), degrees
+  std::string systems = "GECJ";         ///< RINEX system letters, of G E C J I
+  std::vector<std::string> signals;     ///< RINEX signal codes with the system letter ("G1C"); empty: all
+  bool kinematic = true;                ///< the antennas move (false: a static pair at the dock)
+  double ratio_threshold = 3.0;         ///< LAMBDA's ratio test, [1, 1000]
+  /// Fixed candidates are tested against the surveyed [antennas] (gnss/rigid_body_check.hpp).
+  bool rigid_body = true;
+  std::size_t line = 0;  ///< line of the [gnss] table, 0 when the file has none
 
   bool operator==(const GnssSection&) const = default;
 };

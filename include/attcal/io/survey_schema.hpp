@@ -24,6 +24,7 @@ enum class SurveyValue {
   word,     ///< one of SurveyKey::words
   xyz,      ///< [x, y, z], three numbers
   paths,    ///< an array of files, each relative to the survey file
+  strings,  ///< an array of strings
   table,    ///< an inline or sub-table: the section named `<section>.<key>`
   tables,   ///< an array of tables [[section.key]]: the section named `<section>.<key>`
 };
@@ -50,6 +51,8 @@ struct SurveyKey {
   std::string_view meaning;  ///< markdown, one line
   std::optional<SurveyRange> range;   ///< number and integer keys
   std::vector<std::string_view> words;  ///< word keys, the first-listed need not be the default
+  /// A [gnss] key of raw observations: an error unless [gnss] format = "rinex".
+  bool rinex_only = false;
 };
 
 struct SurveySection {

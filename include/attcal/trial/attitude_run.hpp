@@ -4,11 +4,13 @@
 /// A survey's positions -> attitude, end to end: read every antenna's position file, assemble
 /// epochs, solve each one. Every input line and epoch is used or counted with its reason.
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "attcal/attitude/epoch_attitude.hpp"
 #include "attcal/core/tally.hpp"
+#include "attcal/gnss/baseline_filter.hpp"
 #include "attcal/io/position_record.hpp"
 #include "attcal/io/survey.hpp"
 #include "attcal/trial/solve_epoch.hpp"
@@ -24,6 +26,9 @@ struct AttitudeRun {
   RejectionTally excluded_antennas;                ///< solved epochs that lost an antenna to data snooping
   std::size_t solved = 0;
   std::size_t global_test_failed = 0;              ///< solved epochs whose chi-square test failed
+  /// [gnss] format = "rinex" (raw_gnss.hpp): the carrier-phase baselines the positions were
+  /// made of, positions[0].records[i] from baselines->epochs[i]; null for position files.
+  std::shared_ptr<const gnss::BaselineRun> baselines;
 };
 
 /// The reader options a survey's [gnss] section asks for.

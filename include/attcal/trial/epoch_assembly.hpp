@@ -6,6 +6,7 @@
 /// antenna's record within max_time_offset_s of it. A second record of the same antenna inside
 /// one epoch is counted as a duplicate, never silently dropped.
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -21,6 +22,10 @@ struct GnssEpoch {
   Time time;
   /// One entry per antenna (survey order): its record in this epoch, or nullptr.
   std::vector<const io::PositionRecord*> antenna;
+  /// Raw GNSS (trial/raw_gnss.hpp): the joint covariance of the baselines x_k - x_1 of antennas
+  /// 2..N from the carrier-phase filter (ECEF, m^2, 3(N-1) square, survey order), which the
+  /// observations use instead of the records' own covariances; nullptr for position files.
+  const Eigen::MatrixXd* baseline_covariance_ecef_m2 = nullptr;
 };
 
 struct AssembledEpochs {

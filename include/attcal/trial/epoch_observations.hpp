@@ -11,6 +11,8 @@
 #include "attcal/attitude/observations.hpp"
 #include "attcal/io/position_record.hpp"
 #include "attcal/io/survey.hpp"
+#include "attcal/trial/epoch_assembly.hpp"
+#include "attcal/trial/solve_epoch.hpp"
 
 namespace attcal::trial {
 
@@ -24,5 +26,13 @@ namespace attcal::trial {
 attitude::EpochObservations epoch_observations(std::span<const io::PositionRecord* const> records,
                                                std::span<const Eigen::Vector3d> bf_m, double survey_sigma_m,
                                                io::BaselineCovariance model);
+
+/// Observations of the antennas `use` of an assembled epoch (indices into epoch.antenna, survey
+/// order, use[0] == 0, each with a record). With the epoch's joint baseline covariance (raw
+/// GNSS), l_k = R_ll (x_k - x_1) with R_ll at antenna 1's record and C(l_i, l_j) = R_ll
+/// C_b(i, j) R_ll^T, the blocks of the used baselines; otherwise the records' covariances
+/// combined by `model` as above.
+attitude::EpochObservations epoch_observations(const GnssEpoch& epoch, std::span<const std::size_t> use,
+                                               const AntennaGeometry& geometry, io::BaselineCovariance model);
 
 }  // namespace attcal::trial

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/trial/raw_gnss.hpp"
+
+#include <cassert>
+
+#include "attcal/core/angle.hpp"
+#include "attcal/core/error.hpp"
+#include "attcal/gnss/satellite.hpp"
+#include "trial_steps.hpp"
+
+namespace attcal::trial {
+
+gnss::BaselineFilterOptions baseline_options(const io::Survey& survey) {
+  const io::GnssSection& g = survey.gnss;
+  gnss::BaselineFilterOptions o;
+  o.elevation_mask_rad = deg_to_rad(g.elevation_mask_deg);
+  o.systems.fill(false);
+  for (const char c : g.systems) {
+    gnss::System s;
+    if (!gnss::system_from_letter(c, s)) throw InputError(survey.path, g.line, "[gnss].systems: unknown letter");
+    o.systems[static_cast<std::size_t>(gnss::system_index(s))] = true;
+  }
+  o.signals = g.signals;
+  o.kinematic = g.kinematic;
+  o.ratio_threshold = g.ratio_threshold;
+  if (g.rigid_body) {
+    gnss::RigidBody body;
+    for (const io::SurveyAntenna& a : survey.antennas) body.bf_m.push_back(a.xyz_m);
+    body.sigma_m = survey.sigma_m;
+    o.rigid_body = std::move(body);
+  }
+  return o;
+}
+
+gnss::BaselineRun survey_baselines(const io::Survey& survey) {
+  std::vector<std::string> obs;
+  for (const io::SurveyAntenna& a : survey.antennas) obs.push_back(a.observations);
+  return gnss::process_baselines(obs, survey.gnss.navigation, baseline_options(survey));
+}
+
+std::vector<io::PositionLog> baseline_positions(const gnss::BaselineRun& baselines, const io::Survey& survey) {
+  const std::size_t n = survey.antennas.size();
+  std::vector<io::PositionLog> logs(n);
+  for (std::size_t a = 0; a < n; ++a) logs[a].source = survey.antennas[a].observations;
+  for (const gnss::BaselineEpoch& e : baselines.epochs) {
+    io::PositionRecord& r1 = logs[0].records.emplace_back();
+    r1.time = e.time;
+    r1.ecef_m = e.antenna1_ecef_m;
+    r1.cov_ecef_m2.setZero();
+    r1.quality = io::PositionQuality::fixed;
+    r1.line = e.lines[0];
+    const Eigen::MatrixXd& cov = e.fixed ? e.fixed_covariance_m2 : e.float_covariance_m2;
+    for (std::size_t a = 1; a < n; ++a) {
+      if (!e.present[a - 1]) continue;
+      io::PositionRecord& r = logs[a].records.emplace_back();
+      r.time = e.time;
+      r.ecef_m = e.antenna1_ecef_m + e.best(static_cast<int>(a));
+      r.cov_ecef_m2 = cov.block<3, 3>(static_cast<Eigen::Index>(3 * (a - 1)), static_cast<Eigen::Index>(3 * (a - 1)));
+      r.quality = e.baseline_fixed[a - 1] ? io::PositionQuality::fixed : io::PositionQuality::floating;
+      r.line = e.lines[a];
+    }
+  }
+  for (std::size_t a = 0; a < n; ++a) {
+    io::PositionLog& log = logs[a];
+    log.rejected = baselines.counts.unused[a];
+    log.rejected.merge(baselines.counts.reports[a].rejected);
+    log.data_lines = log.records.size() + log.rejected.total();
+  }
+  return logs;
+}
+
+void attach_baseline_covariances(AssembledEpochs& epochs, const AttitudeRun& run) {
+  if (!run.baselines || run.positions.empty()) return;
+  const std::vector<io::PositionRecord>& antenna1 = run.positions.front().records;
+  for (GnssEpoch& g : epochs.epochs) {
+    if (g.antenna.empty() || g.antenna[0] == nullptr) continue;
+    const auto i = static_cast<std::size_t>(g.antenna[0] - antenna1.data());
+    assert(i < run.baselines->epochs.size());
+    const gnss::BaselineEpoch& e = run.baselines->epochs[i];
+    g.baseline_covariance_ecef_m2 = e.fixed ? &e.fixed_covariance_m2 : &e.float_covariance_m2;
+  }
+}
+
+AttitudeRun run_raw_attitude(const io::Survey& survey) {
+  AttitudeRun run;
+  run.geometry = antenna_geometry(survey);
+  run.baselines = std::make_shared<const gnss::BaselineRun>(survey_baselines(survey));
+  run.positions = baseline_positions(*run.baselines, survey);
+  AssembledEpochs assembled = assemble_epochs(run.positions, survey.gnss.max_time_offset_s);
+  attach_baseline_covariances(assembled, run);
+  run.duplicate_records = std::move(assembled.duplicates);
+  const SolveOptions options = solve_options(survey);
+  run.epochs.reserve(assembled.epochs.size());
+  for (const GnssEpoch& epoch : assembled.epochs) detail::add_epoch(run, solve_epoch(epoch, run.geometry, options));
+  return run;
+}
+
+}  // namespace attcal::trial
