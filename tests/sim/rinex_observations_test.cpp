@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <set>
+#include <tuple>
 
 #include "attcal/core/angle.hpp"
 #include "attcal/core/error.hpp"
@@ -193,7 +194,9 @@ TEST(RinexSimulation, DoubleDifferencesEqualTheGeometry) {
             const double phase = (cycles - static_cast<double>(n)) * lambda;
             EXPECT_LE(std::abs(phase), 0.002 * lambda + 0.05e-3) << tag << " " << gnss::to_string(sat) << sig;
             const auto [it, fresh] = integers.try_emplace(Key{a, std::string{system_letter(sys)} + sig, sat, ref}, n);
-            if (!fresh) EXPECT_EQ(it->second, n) << "the DD ambiguity changed without a slip";
+            if (!fresh) {
+              EXPECT_EQ(it->second, n) << "the DD ambiguity changed without a slip";
+            }
             worst_code = std::max(worst_code, std::abs(code));
             worst_phase = std::max(worst_phase, std::abs(phase));
             ++compared;
@@ -252,6 +255,114 @@ TEST(RinexSimulation, NoiseHasTheConfiguredScatter) {
     EXPECT_LE(std::abs(mean), 5.0 / std::sqrt(n)) << kind;
     EXPECT_LE(std::abs(sd - 1.0), 5.0 / std::sqrt(2.0 * n)) << kind;
   }
+}
+
+// The multipath written: the same scenario with and without it differ by it alone; divided by
+// sigma / sin(el) it is the unit Gauss-Markov u of each antenna, satellite and signal, with
+// variance 1 and lag-1 autocorrelation phi = exp(-dt / tau). With tau = 5 s (phi = 0.819) and
+// 120 epochs per series, the pooled sample variance's standard error is sqrt(2 (1 + phi^2) /
+// (1 - phi^2) / N) for N values (the AR(1) variance inflation), the lag-1 estimate's
+// sqrt((1 - phi^2) / N): tolerance 5 of them. Each series starts in the stationary state
+// (u_0 ~ N(0, 1)), so no burn-in.
+TEST(RinexSimulation, MultipathIsAGaussMarkovProcess) {
+  const std::string quiet_dir = fresh_dir("-quiet"), mp_dir = fresh_dir("-multipath");
+  RinexErrors quiet, multipath{0.0, 0.0, 0.5, 0.003, 0};
+  quiet.multipath_correlation_time_s = multipath.multipath_correlation_time_s = 5.0;
+  const SimulationSummary s = simulate(rinex_scenario(120.0, quiet), quiet_dir);
+  simulate(rinex_scenario(120.0, multipath), mp_dir);
+  const gnss::NavData nav = gnss::read_rinex_nav(nav_path());
+  const gnss::EphemerisStore store(nav);
+  const auto reception = read_reception(quiet_dir);
+  // Per kind ('C', 'L'): the series of u per antenna, satellite and signal, epoch by epoch.
+  std::map<char, std::map<std::tuple<std::string, gnss::SatelliteId, std::string>, std::vector<double>>> series;
+  for (const auto& a : s.antennas) {
+    const std::vector<ReadEpoch> q = read_obs(quiet_dir + "/" + a.file), m = read_obs(mp_dir + "/" + a.file);
+    ASSERT_EQ(q.size(), m.size());
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      const Reception& r = reception.at({format_iso(q[k].tag, 3), a.name});
+      const Time t = q[k].tag.plus_seconds(-r.clock_s);
+      const geodesy::Geodetic p = geodesy::geodetic_from_ecef(r.x);
+      for (const auto& [sat, codes] : q[k].obs) {
+        const Geometry g = light_time(store.select(sat, '1', t), t, r.x);
+        const double sin_el = (geodesy::enu_from_ecef(p.lat_rad, p.lon_rad) * g.unit).z();
+        for (const std::string& sig : signals_of(sat.system)) {
+          const double lambda = kC / *gnss::carrier_frequency_hz(sat.system, sig[0]);
+          const double dc = m[k].obs.at(sat).at("C" + sig).value - codes.at("C" + sig).value;
+          const double dl = (m[k].obs.at(sat).at("L" + sig).value - codes.at("L" + sig).value) * lambda;
+          series['C'][{a.name, sat, sig}].push_back(dc * sin_el / multipath.code_multipath_m);
+          series['L'][{a.name, sat, sig}].push_back(dl * sin_el / multipath.phase_multipath_m);
+        }
+      }
+    }
+  }
+  const double phi = std::exp(-1.0 / 5.0);
+  for (const auto& [kind, by_track] : series) {
+    double sq = 0.0, lag = 0.0, n = 0.0, pairs = 0.0;
+    for (const auto& [track, u] : by_track) {
+      for (std::size_t k = 0; k < u.size(); ++k) {
+        sq += u[k] * u[k];
+        n += 1.0;
+        if (k > 0) {
+          lag += u[k] * u[k - 1];
+          pairs += 1.0;
+        }
+      }
+    }
+    const double variance = sq / n, rho = (lag / pairs) / variance;
+    std::printf("%c multipath: %zu series, %.0f values, variance %.4f (1), lag-1 autocorrelation %.4f (%.4f)\n", kind,
+                by_track.size(), n, variance, rho, phi);
+    EXPECT_GT(n, 10000.0);
+    EXPECT_LE(std::abs(variance - 1.0), 5.0 * std::sqrt(2.0 * (1.0 + phi * phi) / (1.0 - phi * phi) / n)) << kind;
+    EXPECT_LE(std::abs(rho - phi), 5.0 * std::sqrt((1.0 - phi * phi) / pairs)) << kind;
+  }
+}
+
+// Doppler against the phase: without errors, consecutive phases differ by minus the mean of the
+// two Dopplers times 1 s, up to the trapezoid rule's error dt^3 / 12 |d3 rho / dt3| / lambda:
+// the antenna's lever arm |b| times the sea state's angular jerk (0.11 rad/s^3, as above) plus
+// the track's abrupt change of acceleration entering a turn (v w = 5.7 m/s x 0.026 rad/s:
+// 0.15 m/s^2, dt^2 / 8 of it, 0.019 m), plus 0.002 cycles of F14.3 rounding. A Doppler of the
+// wrong sign or without the clock drift (16 Hz at 1e-8) would miss by thousands or tens of cycles.
+TEST(RinexSimulation, DopplerIsThePhaseRate) {
+  const std::string dir = fresh_dir();
+  const SimulationSummary s = simulate(rinex_scenario(120.0, {}), dir);
+  std::size_t compared = 0;
+  for (const auto& a : s.antennas) {
+    const double bound_m = a.true_xyz_m.norm() * 0.11 / 12.0 + 0.019;
+    const std::vector<ReadEpoch> e = read_obs(dir + "/" + a.file);
+    double worst = 0.0;
+    for (std::size_t k = 1; k < e.size(); ++k) {
+      for (const auto& [sat, codes] : e[k].obs) {
+        const auto prev = e[k - 1].obs.find(sat);
+        if (prev == e[k - 1].obs.end()) continue;
+        for (const std::string& sig : signals_of(sat.system)) {
+          const double lambda = kC / *gnss::carrier_frequency_hz(sat.system, sig[0]);
+          const double miss = (codes.at("L" + sig).value - prev->second.at("L" + sig).value) +
+                              0.5 * (codes.at("D" + sig).value + prev->second.at("D" + sig).value);
+          EXPECT_LE(std::abs(miss), bound_m / lambda + 0.002) << a.name << " " << format_iso(e[k].tag) << " "
+                                                              << gnss::to_string(sat) << sig;
+          worst = std::max(worst, std::abs(miss) * lambda);
+          ++compared;
+        }
+      }
+    }
+    std::printf("%s: phase change against the mean Doppler, worst %.1f mm (bound %.1f mm)\n", a.name.c_str(),
+                worst * 1e3, bound_m * 1e3);
+  }
+  EXPECT_GT(compared, 4U * 119U * 4U * 6U);
+}
+
+// The same scenario gives the same bytes (random.hpp's streams, keyed draws).
+TEST(RinexSimulation, SameScenarioSameFiles) {
+  const std::string one = fresh_dir("-1"), two = fresh_dir("-2");
+  const Scenario sc = rinex_scenario(20.0, {0.3, 0.002, 0.5, 0.003, 2});
+  const SimulationSummary s = simulate(sc, one);
+  simulate(sc, two);
+  for (const std::string& f : s.files) {
+    if (f == "truth.json" || f == "survey.toml") continue;  // they name their folder's files only, checked below
+    EXPECT_EQ(read_text(one + "/" + f), read_text(two + "/" + f)) << f;
+  }
+  EXPECT_EQ(read_text(one + "/survey.toml"), read_text(two + "/survey.toml"));
 }
 
 TEST(RinexSimulation, ScenarioKeysAreValidated) {

@@ -29,6 +29,7 @@ struct RinexErrors {
   double code_sigma_m = 0.0, phase_sigma_m = 0.0, code_multipath_m = 0.0, phase_multipath_m = 0.0;
   int slips = 0;
   double lli_fraction = 0.5;
+  double multipath_correlation_time_s = 60.0;
 };
 
 /// A [rinex] scenario of `duration_s` seconds from 08:20:00 GPST (the paper's antennas, default
@@ -48,9 +49,11 @@ code_multipath_m = {}
 phase_multipath_m = {}
 slips_per_antenna = {}
 slip_lli_fraction = {}
+multipath_correlation_time_s = {}
 )",
                                        seed, duration_s, nav_path(), e.code_sigma_m, e.phase_sigma_m,
-                                       e.code_multipath_m, e.phase_multipath_m, e.slips, e.lli_fraction);
+                                       e.code_multipath_m, e.phase_multipath_m, e.slips, e.lli_fraction,
+                                       e.multipath_correlation_time_s);
   return parse_scenario(text, "test.toml");
 }
 
