@@ -54,7 +54,8 @@ attcal_test(sim_test SOURCES sim/scenario_test.cpp sim/determinism_test.cpp sim/
             LIBS attcal::sim tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 attcal_test(sim_rinex_test SOURCES sim/rinex_observations_test.cpp sim/rinex_baselines_test.cpp
             LIBS attcal::sim attcal::gnss attcal::geodesy fmt::fmt)
-attcal_test(e2e_test SOURCES e2e/simulated_trial_test.cpp e2e/field_check_test.cpp LIBS attcal::trial attcal::sim attcal::geodesy)
+attcal_test(e2e_test SOURCES e2e/simulated_trial_test.cpp e2e/field_check_test.cpp e2e/raw_gnss_trial_test.cpp
+            LIBS attcal::trial attcal::sim attcal::geodesy)
 attcal_test(diagnostics_test SOURCES diagnostics/latency_misalignment_test.cpp diagnostics/correction_coverage_test.cpp
             diagnostics/error_bins_soundings_test.cpp
             LIBS attcal::trial attcal::sim)

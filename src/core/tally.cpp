@@ -23,6 +23,13 @@ void RejectionTally::merge(const RejectionTally& other) {
   total_ += other.total_;
 }
 
+void RejectionTally::merge(const RejectionTally& other, std::span<const std::size_t> number_of) {
+  for (const auto& [reason, r] : other.reasons_) {
+    for (std::size_t e : r.examples) add(reason, e >= 1 && e <= number_of.size() ? number_of[e - 1] : 0);
+    for (std::size_t i = r.examples.size(); i < r.count; ++i) add(reason);
+  }
+}
+
 std::size_t RejectionTally::count(std::string_view reason) const {
   const auto it = reasons_.find(reason);
   return it == reasons_.end() ? 0 : it->second.count;

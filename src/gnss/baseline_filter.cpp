@@ -345,12 +345,12 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
       if (r.io_s >= 0) hp += r.kappa * (ph.row(r.io_s) - ph.row(r.io_r));
       s.row(i) += hp;
     }
-    s = 0.5 * (s + s.transpose());
+    s = (0.5 * (s + s.transpose())).eval();  // eval: the sum must not read what it overwrites
     const Eigen::LLT<Eigen::MatrixXd> sl(s);
     const Eigen::MatrixXd k = sl.solve(ph.transpose()).transpose();  // K = P H^T S^-1
     x_ += k * v;
     p_ -= k * ph.transpose();  // (I - K H) P
-    p_ = 0.5 * (p_ + p_.transpose());
+    p_ = (0.5 * (p_ + p_.transpose())).eval();
   }
 
   out.float_ecef_m.resize(static_cast<std::size_t>(antennas_ - 1));
@@ -378,7 +378,7 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
       const auto [sj, rj] = t_rows[static_cast<std::size_t>(j)];
       q_aa.row(j) = pt.row(sj) - pt.row(rj);
     }
-    q_aa = 0.5 * (q_aa + q_aa.transpose());
+    q_aa = (0.5 * (q_aa + q_aa.transpose())).eval();
     // The full set first; while it fails the ratio test, the ambiguity of largest float
     // variance is left out (partial fixing), down to 4: the fewest whose fixed phases still
     // over-determine a baseline's 3 coordinates.
@@ -416,6 +416,7 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
           with_phases[static_cast<std::size_t>(a - 1)] = present_antenna[static_cast<std::size_t>(a)] != 0;
         }
         Eigen::MatrixXd p_fixed = p_.topLeftCorner(nb, nb) - p_ba * ql.solve(p_ba.transpose());
+        p_fixed = (0.5 * (p_fixed + p_fixed.transpose())).eval();
         // The candidate must also put the antennas where the hull has them (rigid_body_check.hpp).
         if (!options_.rigid_body || test_rigid_body(*options_.rigid_body, baselines, p_fixed, with_phases).passed) {
           out.fixed = true;

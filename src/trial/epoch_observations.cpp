@@ -62,7 +62,7 @@ attitude::EpochObservations epoch_observations(const GnssEpoch& epoch, std::span
       obs.cov_ll_m2.block<3, 3>(3 * i, 3 * j) = ll.covariance_to_ll(c.block<3, 3>(row, col));
     }
   }
-  obs.cov_ll_m2 = 0.5 * (obs.cov_ll_m2 + obs.cov_ll_m2.transpose());
+  obs.cov_ll_m2 = (0.5 * (obs.cov_ll_m2 + obs.cov_ll_m2.transpose())).eval();  // eval: no aliasing
   obs.cov_bf_m2 = Eigen::MatrixXd::Identity(3 * m, 3 * m) * (geometry.survey_sigma_m * geometry.survey_sigma_m);
   return obs;
 }

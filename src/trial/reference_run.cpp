@@ -147,10 +147,7 @@ ReferenceRun compare_with_reference(io::SensorLog sensor, io::SensorLog referenc
   run.epochs.reference = series.size();
   run.epochs.compared = run.differences.size();
   // The alignment's examples are 1-based epoch numbers; the run gives the reference's lines.
-  for (const auto& [reason, r] : alignment.epochs_unaligned.reasons()) {
-    for (std::size_t e : r.examples) run.epochs.rejected.add(reason, epoch_line[e - 1]);
-    for (std::size_t i = r.examples.size(); i < r.count; ++i) run.epochs.rejected.add(reason);
-  }
+  run.epochs.rejected.merge(alignment.epochs_unaligned, epoch_line);
 
   run.sensor_lines = input_account("sensor", run.sensor, sensor_dropped);
   run.sensor_lines.used -= alignment.samples_skipped.total();

@@ -103,7 +103,12 @@ void complete_comparison(TrialRun& run, std::span<const attitude::AttitudeSample
 
   run.epochs = epoch_account(run.attitude);
   run.epochs.compared = run.differences.size();
-  run.epochs.rejected.merge(alignment.epochs_unaligned);
+  // The alignment numbers the solved epochs; the accounting names GNSS epochs.
+  std::vector<std::size_t> solved_number;
+  for (std::size_t i = 0; i < run.attitude.epochs.size(); ++i) {
+    if (run.attitude.epochs[i].solved) solved_number.push_back(i + 1);
+  }
+  run.epochs.rejected.merge(alignment.epochs_unaligned, solved_number);
 
   run.sensor_lines.role = "sensor";
   run.sensor_lines.file = run.sensor.source;

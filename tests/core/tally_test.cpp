@@ -31,5 +31,21 @@ TEST(RejectionTally, MergeAddsCounts) {
   EXPECT_EQ(a.reasons().at("x").examples, (std::vector<std::size_t>{3, 9}));
 }
 
+TEST(RejectionTally, MergeRenumbersTheExamples) {
+  // Epochs 2 and 4 of a subset whose members are the whole's 5, 9, 12, 30; one example past it.
+  RejectionTally whole, subset;
+  whole.add("x", 1);
+  subset.add("x", 2);
+  subset.add("y", 4);
+  subset.add("y", 7);
+  subset.add("y");
+  const std::vector<std::size_t> number_of{5, 9, 12, 30};
+  whole.merge(subset, number_of);
+  EXPECT_EQ(whole.total(), 5u);
+  EXPECT_EQ(whole.reasons().at("x").examples, (std::vector<std::size_t>{1, 9}));
+  EXPECT_EQ(whole.count("y"), 3u);
+  EXPECT_EQ(whole.reasons().at("y").examples, (std::vector<std::size_t>{30}));
+}
+
 }  // namespace
 }  // namespace attcal

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <map>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,6 +28,10 @@ class RejectionTally {
   void add(std::string_view reason, std::size_t where = 0);
   /// Adds every count of another tally.
   void merge(const RejectionTally& other);
+  /// merge(), with each example e of `other` (1-based) turned into number_of[e - 1]: an
+  /// index into a subset renumbered as the whole's epoch number or line. Examples beyond
+  /// number_of are counted without a location.
+  void merge(const RejectionTally& other, std::span<const std::size_t> number_of);
 
   std::size_t total() const { return total_; }
   std::size_t count(std::string_view reason) const;
