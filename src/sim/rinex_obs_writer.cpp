@@ -63,7 +63,6 @@ std::string format_rinex_obs_header(const RinexObsHeaderInfo& info) {
       s += record(line, "SYS / # / OBS TYPES");
     }
   }
-  s += record("DBHZ", "SIGNAL STRENGTH UNIT");
   s += record(fmt::format("{:10.3f}", info.interval_s), "INTERVAL");
   s += record(fmt::format("{:6}{:6}{:6}{:6}{:6}{:13.7f}{:5}{:3}", f.year, f.month, f.day, f.hour, f.minute, f.second,
                           "", "GPS"),

@@ -199,7 +199,7 @@ void check_rinex(const RinexConfig& r, Checker& c) {
     }
     if (!seen.insert(s).second) c.fail(fmt::format("rinex.signals[{}] = \"{}\" is listed twice", i + 1, s));
   }
-  c.range(r.elevation_mask_deg, 0.0, 60.0, "rinex.elevation_mask_deg");
+  c.range(r.elevation_mask_deg, 1.0, 60.0, "rinex.elevation_mask_deg");  // 1 / sin(el) stays below 57
   c.range(r.code_sigma_m, 0.0, 10.0, "rinex.code_sigma_m");
   c.range(r.phase_sigma_m, 0.0, 0.05, "rinex.phase_sigma_m");
   c.range(r.code_multipath_m, 0.0, 10.0, "rinex.code_multipath_m");

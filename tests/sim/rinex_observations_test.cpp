@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <set>
 #include <tuple>
 
@@ -358,11 +359,24 @@ TEST(RinexSimulation, SameScenarioSameFiles) {
   const Scenario sc = rinex_scenario(20.0, {0.3, 0.002, 0.5, 0.003, 2});
   const SimulationSummary s = simulate(sc, one);
   simulate(sc, two);
-  for (const std::string& f : s.files) {
-    if (f == "truth.json" || f == "survey.toml") continue;  // they name their folder's files only, checked below
-    EXPECT_EQ(read_text(one + "/" + f), read_text(two + "/" + f)) << f;
-  }
-  EXPECT_EQ(read_text(one + "/survey.toml"), read_text(two + "/survey.toml"));
+  EXPECT_EQ(s.files.size(), 9U);  // survey.toml, 4 .obs, reception.csv, truth.csv, the sensor log, truth.json
+  for (const std::string& f : s.files) EXPECT_EQ(read_text(one + "/" + f), read_text(two + "/" + f)) << f;
+}
+
+// data/scenarios/rinex.toml: the paper's antennas (paper.toml's), its navigation file the
+// shared mosaic-X5 base.nav beside the checkout, and its trial inside that file's window
+// (simulated here for its first 20 s).
+TEST(RinexSimulation, ExampleScenarioRuns) {
+  Scenario sc = read_scenario(std::string(ATTCAL_SOURCE_DIR) + "/data/scenarios/rinex.toml");
+  const Scenario paper = read_scenario(std::string(ATTCAL_SOURCE_DIR) + "/data/scenarios/paper.toml");
+  EXPECT_TRUE(sc.rinex.enabled);
+  EXPECT_EQ(sc.antennas.antennas, paper.antennas.antennas);
+  ASSERT_TRUE(std::filesystem::exists(sc.rinex.navigation)) << sc.rinex.navigation;
+  EXPECT_TRUE(std::filesystem::equivalent(sc.rinex.navigation, nav_path()));
+  sc.trial.duration_s = 20.0;
+  const SimulationSummary s = simulate(sc, fresh_dir());
+  EXPECT_EQ(s.gnss_epochs, 21U);
+  EXPECT_EQ(s.rinex.slips.size(), 4U * 3U);
 }
 
 TEST(RinexSimulation, ScenarioKeysAreValidated) {

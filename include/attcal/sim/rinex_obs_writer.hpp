@@ -6,7 +6,7 @@
 ///           (the antenna's name), MARKER TYPE, OBSERVER / AGENCY, REC # / TYPE / VERS and
 ///           ANT # / TYPE (placeholders "SIMULATED"), APPROX POSITION XYZ (3F14.4),
 ///           ANTENNA: DELTA H/E/N (0), SYS / # / OBS TYPES (per system, C, L and D of each
-///           signal in the scenario's order), SIGNAL STRENGTH UNIT, INTERVAL, TIME OF FIRST OBS
+///           signal in the scenario's order), INTERVAL, TIME OF FIRST OBS
 ///           (GPS), END OF HEADER;
 ///   epoch   "> yyyy mm dd hh mm ss.sssssss  0 nn" (the receiver's time tag), then per satellite
 ///           "Snn" and F14.3 + LLI + SSI per type (LLI 1 on a slipped phase, else blank; SSI

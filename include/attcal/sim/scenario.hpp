@@ -185,7 +185,7 @@ struct RinexConfig {
   /// Signals written, as system letter + RINEX band + attribute; each gives C, L and D
   /// observations. G and E only; the systems written are those named here.
   std::vector<std::string> signals = {"G1C", "G2W", "E1C", "E7Q"};
-  double elevation_mask_deg = 10.0;         ///< at each antenna's local level, [0, 60]
+  double elevation_mask_deg = 10.0;         ///< at each antenna's local level, [1, 60]
   double code_sigma_m = 0.3;                ///< white code noise at the zenith, [0, 10]
   double phase_sigma_m = 0.002;             ///< white phase noise at the zenith, [0, 0.05]
   double code_multipath_m = 0.5;            ///< Gauss-Markov code multipath at the zenith, [0, 10]
