@@ -38,7 +38,7 @@ Runner add_attitude_command(CLI::App& app) {
     const trial::AttitudeRun run = trial::stream_attitude(survey, progress->stream_options());
     const std::string dir = output_dir(survey, o->out);
     progress->stage("writing the outputs");
-    trial::write_attitude_outputs(run, dir);
+    trial::write_attitude_outputs(run, survey, dir);
     progress.reset();
     if (!o->quiet) {
       std::printf("%zu GNSS epochs, %zu solved, %zu rejected; wrote %s/attitude.csv and summary.json\n",

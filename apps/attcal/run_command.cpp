@@ -72,10 +72,11 @@ Runner add_run_command(CLI::App& app) {
     trial::write_trial_outputs(run, survey, dir, assets);
     progress.reset();
     if (o->json) {
-      std::printf("%s\n", trial::trial_summary(run).dump(2).c_str());
+      std::printf("%s\n", trial::trial_summary(run, survey).dump(2).c_str());
     } else if (!o->quiet) {
       std::printf("%s", trial::trial_report_markdown(run, survey).c_str());
-      std::printf("Wrote %s/{attitude.csv,comparison.csv,summary.json,report.md,report.html}\n", dir.c_str());
+      std::printf("Wrote %s/{attitude.csv,comparison.csv,summary.json,report.md,report.html%s}\n", dir.c_str(),
+                  run.attitude.baselines ? ",baselines.csv and a .pos per baseline" : "");
     }
     const calibration::Comparison& c = run.comparison;
     auto failed = [](const calibration::AngleComparison& a) { return a.difference.n > 0 && !a.pass; };

@@ -5,6 +5,7 @@ attcal_module(trial
     solve_epoch.cpp
     attitude_run.cpp
     raw_gnss.cpp
+    baseline_outputs.cpp
     accounting.cpp
     outputs.cpp
     trial_run.cpp
@@ -12,4 +13,5 @@ attcal_module(trial
     reference_outputs.cpp
     trial_stream.cpp
     vessel_speed.cpp
-  DEPS attcal::io attcal::gnss attcal::report attcal::calibration attcal::attitude attcal::geodesy attcal::time attcal::core)
+  DEPS attcal::io attcal::gnss attcal::report attcal::calibration attcal::attitude attcal::geodesy attcal::time attcal::core
+  PRIVATE_DEPS fmt::fmt)

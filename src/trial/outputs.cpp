@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "attcal/trial/outputs.hpp"
 
+#include "attcal/trial/baseline_outputs.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -49,12 +51,17 @@ nlohmann::json position_lines_json(const AttitudeRun& run) {
 
 }  // namespace
 
-void write_attitude_outputs(const AttitudeRun& run, const std::string& dir) {
+void write_attitude_outputs(const AttitudeRun& run, const io::Survey& survey, const std::string& dir) {
   write_output_file(dir, "attitude.csv",
                     [&](const report::TextSink& write) { report::write_attitude_csv(run.epochs, write); });
   nlohmann::json summary;
   summary["epochs"] = report::epochs_json(epoch_account(run));
   summary["position_lines"] = position_lines_json(run);
+  if (run.baselines) {
+    const gnss::BaselineOutputInfo info = baseline_output_info(survey);
+    summary["gnss_baselines"] = baselines_json(*run.baselines, info);
+    write_baseline_files(*run.baselines, info, dir);
+  }
   write_output_file(dir, "summary.json", summary.dump(2) + "\n");
 }
 
@@ -73,6 +80,12 @@ nlohmann::json trial_summary(const TrialRun& run) {
   return summary;
 }
 
+nlohmann::json trial_summary(const TrialRun& run, const io::Survey& survey) {
+  nlohmann::json summary = trial_summary(run);
+  if (run.attitude.baselines) summary["gnss_baselines"] = baselines_json(*run.attitude.baselines, baseline_output_info(survey));
+  return summary;
+}
+
 std::string trial_report_markdown(const TrialRun& run, const io::Survey& survey) {
   std::string md = "# attcal field check\n\n";
   md += "Survey `" + survey.path + "`: " + std::to_string(survey.antennas.size()) + " antennas, sensor log `" +
@@ -81,6 +94,7 @@ std::string trial_report_markdown(const TrialRun& run, const io::Survey& survey)
   md += report::diagnostics_markdown(run.diagnostics);
   md += report::error_bins_markdown(run.bins);
   md += report::soundings_markdown(run.soundings);
+  if (run.attitude.baselines) md += baselines_markdown(*run.attitude.baselines, baseline_output_info(survey));
   std::vector<report::InputAccount> inputs = position_accounts(run.attitude);
   inputs.push_back(run.sensor_lines);
   md += report::accounting_markdown(run.epochs, inputs);
@@ -144,7 +158,7 @@ report::DataSpan data_span(std::string what, std::string file, const Items& item
 }  // namespace
 
 std::string trial_report_html(const TrialRun& run, const io::Survey& survey, const report::ReportAssets& assets) {
-  const nlohmann::json summary = trial_summary(run);
+  const nlohmann::json summary = trial_summary(run, survey);
   const Antenna1Track antenna1 = antenna1_track(run, survey);
   std::vector<report::DataSpan> spans;
   spans.push_back(data_span("GNSS epochs", "", run.attitude.epochs, [](const auto& e) { return e.time; }));
@@ -181,8 +195,9 @@ void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const st
                     [&](const report::TextSink& write) { report::write_attitude_csv(run.attitude.epochs, write); });
   write_output_file(dir, "comparison.csv",
                     [&](const report::TextSink& write) { report::write_comparison_csv(run.differences, write); });
-  write_output_file(dir, "summary.json", trial_summary(run).dump(2) + "\n");
+  write_output_file(dir, "summary.json", trial_summary(run, survey).dump(2) + "\n");
   write_output_file(dir, "report.md", trial_report_markdown(run, survey));
+  if (run.attitude.baselines) write_baseline_files(*run.attitude.baselines, baseline_output_info(survey), dir);
   write_output_file(dir, "report.html", trial_report_html(run, survey, assets));
 }
 

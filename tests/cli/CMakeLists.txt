@@ -81,8 +81,24 @@ attcal_cli_test(baselines_missing_nav 2 "no_such.nav: cannot open"
                 baselines ${mosaic}/base.obs ${mosaic}/rover.obs --nav no_such.nav --out baselines-x)
 attcal_cli_test(baselines_missing_obs 2 "no_such.obs: cannot open"
                 baselines ${mosaic}/base.obs no_such.obs --nav ${mosaic}/base.nav --out baselines-x)
-attcal_cli_test(baselines_one_obs 2 "obs: At least 2 required but received 1"
+attcal_cli_test(baselines_one_obs 2 "obs: at least two observation files, or one survey file"
                 baselines ${mosaic}/base.obs --nav ${mosaic}/base.nav --out baselines-x)
+# baselines from a survey: it must be raw observations, and it sets what the options would.
+attcal_cli_test(baselines_survey_of_positions 2 "survey.toml:[0-9]+: \\[gnss\\] format is not \"rinex\""
+                baselines ${PROJECT_SOURCE_DIR}/data/demo/survey.toml --out baselines-x)
+attcal_cli_test(baselines_survey_and_option 2 "--systems: the survey's \\[gnss\\] section sets this"
+                baselines ${PROJECT_SOURCE_DIR}/data/demo/survey.toml --systems G)
+
+# From raw observations end to end: the shipped four-antenna RINEX scenario simulated, then run:
+# the baselines' section and files beside the attitude and the comparison.
+add_test(NAME cli.rinex_simulate COMMAND attcal simulate ${PROJECT_SOURCE_DIR}/data/scenarios/rinex.toml --out sim-rinex
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.rinex_simulate PROPERTIES LABELS cli FIXTURES_SETUP sim_rinex)
+attcal_cli_test(rinex_run 0 "## GNSS baselines.*A1-A4 \\| 9[0-9][0-9] \\| 8[0-9][0-9] .*observations A4 .*Wrote .*baselines.csv"
+                run sim-rinex/survey.toml)
+attcal_cli_test(rinex_baselines 0 "antenna-1 epochs processed.*rigid-body test"
+                baselines sim-rinex/survey.toml --out sim-rinex/baselines)
+set_tests_properties(cli.rinex_run cli.rinex_baselines PROPERTIES FIXTURES_REQUIRED sim_rinex)
 attcal_cli_test(baselines_bad_systems 2 "--systems: 'X' is not one of G E C J I"
                 baselines ${mosaic}/base.obs ${mosaic}/rover.obs --nav ${mosaic}/base.nav --systems GX --out baselines-x)
 attcal_cli_test(baselines_glonass 2 "--systems: 'R': GLONASS is not supported"

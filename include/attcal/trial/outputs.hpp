@@ -21,11 +21,14 @@ void write_output_file(const std::string& dir, const std::string& name, const st
 void write_output_file(const std::string& dir, const std::string& name,
                        const std::function<void(const report::TextSink&)>& produce);
 
-/// attitude.csv and summary.json (epoch and position-line accounting) of an attitude run.
-void write_attitude_outputs(const AttitudeRun& run, const std::string& dir);
+/// attitude.csv and summary.json (epoch and position-line accounting) of an attitude run of
+/// `survey`; from raw GNSS also the baselines' files and summary (baseline_outputs.hpp).
+void write_attitude_outputs(const AttitudeRun& run, const io::Survey& survey, const std::string& dir);
 
 /// summary.json of a field check, as design.md specifies it.
 nlohmann::json trial_summary(const TrialRun& run);
+/// The same with what only the survey can say: from raw GNSS, "gnss_baselines".
+nlohmann::json trial_summary(const TrialRun& run, const io::Survey& survey);
 
 /// report.md: Tables 2 and 3, the verdict, the accounting.
 std::string trial_report_markdown(const TrialRun& run, const io::Survey& survey);
@@ -34,7 +37,8 @@ std::string trial_report_markdown(const TrialRun& run, const io::Survey& survey)
 /// `assets` from report::read_report_assets.
 std::string trial_report_html(const TrialRun& run, const io::Survey& survey, const report::ReportAssets& assets);
 
-/// attitude.csv, comparison.csv, summary.json, report.md and report.html of a field check.
+/// attitude.csv, comparison.csv, summary.json, report.md and report.html of a field check; from
+/// raw GNSS also the baselines' files (baseline_outputs.hpp).
 void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const std::string& dir,
                          const report::ReportAssets& assets);
 

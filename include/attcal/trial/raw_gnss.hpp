@@ -48,5 +48,4 @@ void attach_baseline_covariances(AssembledEpochs& epochs, const AttitudeRun& run
 
 /// run_attitude for a rinex survey: baselines, positions, epochs, attitude.
 AttitudeRun run_raw_attitude(const io::Survey& survey);
-
 }  // namespace attcal::trial
