@@ -35,9 +35,12 @@ bench: build
 bench-e2e: build
 	bench/e2e.sh $(BUILD_DIR)
 
-# The test suite built with AddressSanitizer and UBSan (build-asan/).
-sanitize:
-	$(MAKE) test PRESET=asan
+# The whole test suite built with clang, AddressSanitizer and UBSan, in the fuzz targets' build
+# (build-fuzz/: the libraries instrumented once for both).
+sanitize: deps
+	cmake --preset fuzz
+	cmake --build --preset sanitize
+	ctest --preset sanitize
 
 # Every libFuzzer target for FUZZ_SECONDS, FUZZ_JOBS at a time (fuzz/README.md; clang, build-fuzz/).
 FUZZ_SECONDS ?= 60
@@ -47,4 +50,4 @@ fuzz: deps
 	FUZZ_JOBS=$(FUZZ_JOBS) FUZZ_SEED=$(FUZZ_SEED) fuzz/run.sh $(FUZZ_SECONDS)
 
 clean:
-	rm -rf build build-debug build-asan build-fuzz
+	rm -rf build build-debug build-fuzz
