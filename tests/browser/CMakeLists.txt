@@ -23,3 +23,5 @@ attcal_browser_test(long_trial_report --simulate ${CMAKE_CURRENT_SOURCE_DIR}/lon
 # against its Seapath 330 (three angles), and a gyrocompass against a Seapath (heading only).
 attcal_browser_test(reference_report --survey ${PROJECT_BINARY_DIR}/tests/reference/surveys/nbp1406_s200_vs_s330.toml)
 attcal_browser_test(reference_heading_report --survey ${PROJECT_BINARY_DIR}/tests/reference/surveys/skq_gyro1_vs_seapath.toml)
+# From raw observations: the shipped four-antenna RINEX scenario (its baselines computed in the run).
+attcal_browser_test(rinex_report --simulate ${PROJECT_SOURCE_DIR}/data/scenarios/rinex.toml)
