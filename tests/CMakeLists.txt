@@ -62,6 +62,7 @@ attcal_test(diagnostics_test SOURCES diagnostics/latency_misalignment_test.cpp d
 attcal_test(plan_test SOURCES plan/predicted_precision_test.cpp plan/plan_monte_carlo_test.cpp plan/precision_table_test.cpp
             plan/bias_resolution_test.cpp plan/plan_rendering_test.cpp LIBS attcal::plan fmt::fmt nlohmann_json::nlohmann_json)
 attcal_test(report_test SOURCES report/display_series_test.cpp report/histogram_test.cpp report/html_report_test.cpp
+            report/svg_chart_test.cpp
             LIBS attcal::trial attcal::sim)
 add_subdirectory(gnss)
 add_subdirectory(cli)

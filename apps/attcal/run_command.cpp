@@ -75,7 +75,7 @@ Runner add_run_command(CLI::App& app) {
       std::printf("%s\n", trial::trial_summary(run, survey).dump(2).c_str());
     } else if (!o->quiet) {
       std::printf("%s", trial::trial_report_markdown(run, survey).c_str());
-      std::printf("Wrote %s/{attitude.csv,comparison.csv,summary.json,report.md,report.html%s}\n", dir.c_str(),
+      std::printf("Wrote %s/{attitude.csv,comparison.csv,summary.json,report.md,figures/*.svg,report.html%s}\n", dir.c_str(),
                   run.attitude.baselines ? ",baselines.csv and a .pos per baseline" : "");
     }
     const calibration::Comparison& c = run.comparison;

@@ -8,6 +8,8 @@ attcal_module(report
     diagnostics_report.cpp
     motion_report.cpp
     display_series.cpp
+    svg_chart.cpp
+    trial_figures.cpp
     histogram.cpp
     report_assets.cpp
     html_writer.cpp

@@ -18,6 +18,7 @@
 #include "attcal/report/comparison_report.hpp"
 #include "attcal/report/diagnostics_report.hpp"
 #include "attcal/report/html_report.hpp"
+#include "attcal/report/trial_figures.hpp"
 #include "attcal/report/motion_report.hpp"
 #include "attcal/trial/accounting.hpp"
 
@@ -65,6 +66,10 @@ void write_attitude_outputs(const AttitudeRun& run, const io::Survey& survey, co
   write_output_file(dir, "summary.json", summary.dump(2) + "\n");
 }
 
+namespace {
+constexpr const char* kFiguresDir = "figures";  // report.md's SVG figures, beside it
+}  // namespace
+
 nlohmann::json trial_summary(const TrialRun& run) {
   nlohmann::json summary;
   summary["epochs"] = report::epochs_json(run.epochs);
@@ -94,6 +99,7 @@ std::string trial_report_markdown(const TrialRun& run, const io::Survey& survey)
   md += report::diagnostics_markdown(run.diagnostics);
   md += report::error_bins_markdown(run.bins);
   md += report::soundings_markdown(run.soundings);
+  md += report::figures_markdown(run.differences, kFiguresDir);
   if (run.attitude.baselines) md += baselines_markdown(*run.attitude.baselines, baseline_output_info(survey));
   std::vector<report::InputAccount> inputs = position_accounts(run.attitude);
   inputs.push_back(run.sensor_lines);
@@ -197,6 +203,8 @@ void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const st
                     [&](const report::TextSink& write) { report::write_comparison_csv(run.differences, write); });
   write_output_file(dir, "summary.json", trial_summary(run, survey).dump(2) + "\n");
   write_output_file(dir, "report.md", trial_report_markdown(run, survey));
+  const std::string figures = (std::filesystem::path(dir) / kFiguresDir).string();
+  for (const report::Figure& f : report::trial_figures(run.differences)) write_output_file(figures, f.file, f.svg);
   if (run.attitude.baselines) write_baseline_files(*run.attitude.baselines, baseline_output_info(survey), dir);
   write_output_file(dir, "report.html", trial_report_html(run, survey, assets));
 }

@@ -37,7 +37,8 @@ std::string trial_report_markdown(const TrialRun& run, const io::Survey& survey)
 /// `assets` from report::read_report_assets.
 std::string trial_report_html(const TrialRun& run, const io::Survey& survey, const report::ReportAssets& assets);
 
-/// attitude.csv, comparison.csv, summary.json, report.md and report.html of a field check; from
+/// attitude.csv, comparison.csv, summary.json, report.md with its figures (figures/*.svg,
+/// report/trial_figures.hpp) and report.html of a field check; from
 /// raw GNSS also the baselines' files (baseline_outputs.hpp).
 void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const std::string& dir,
                          const report::ReportAssets& assets);
