@@ -15,8 +15,6 @@
 namespace attcal::attitude {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 /// chi_square_quantile(probability, dof) for integer dof, remembered per thread: an adjustment
 /// needs the same two critical values epoch after epoch, and computing one costs microseconds.
 double critical_value(double probability, int dof) {
