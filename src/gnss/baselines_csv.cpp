@@ -22,7 +22,7 @@ struct Chosen {
 };
 Chosen chosen(const BaselineEpoch& e, std::size_t i) {
   const bool fixed = e.fixed && e.baseline_fixed[i];
-  return {fixed ? e.fixed_ecef_m[i] : e.float_ecef_m[i], e.fixed ? e.fixed_covariance_m2 : e.float_covariance_m2};
+  return {fixed ? e.fixed_ecef_m[i] : e.float_ecef_m[i], e.covariance()};
 }
 
 Eigen::Matrix3d block(const Eigen::MatrixXd& cov, std::size_t i, std::size_t j) {
@@ -66,7 +66,7 @@ std::string format_baselines_cross_csv(const BaselineRun& run, const BaselineOut
   char buf[512];
   for (const BaselineEpoch& e : run.epochs) {
     const std::string t = format_iso(e.time, 3);
-    const Eigen::MatrixXd& cov = e.fixed ? e.fixed_covariance_m2 : e.float_covariance_m2;
+    const Eigen::MatrixXd& cov = e.covariance();
     for (std::size_t i = 0; i < e.present.size(); ++i) {
       for (std::size_t j = i + 1; j < e.present.size(); ++j) {
         if (!e.present[i] || !e.present[j]) continue;

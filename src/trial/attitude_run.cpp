@@ -77,11 +77,14 @@ AntennaGeometry antenna_geometry(const io::Survey& survey) {
 }
 
 AttitudeRun solve_attitude(std::vector<io::PositionLog> positions, const AntennaGeometry& geometry,
-                           const SolveOptions& options, double max_time_offset_s) {
+                           const SolveOptions& options, double max_time_offset_s,
+                           std::shared_ptr<const gnss::BaselineRun> baselines) {
   AttitudeRun run;
   run.geometry = geometry;
   run.positions = std::move(positions);
+  run.baselines = std::move(baselines);
   AssembledEpochs assembled = assemble_epochs(run.positions, max_time_offset_s);
+  attach_baseline_covariances(assembled, run);
   run.duplicate_records = std::move(assembled.duplicates);
   run.epochs.reserve(assembled.epochs.size());
   for (const GnssEpoch& epoch : assembled.epochs) detail::add_epoch(run, solve_epoch(epoch, geometry, options));

@@ -6,7 +6,6 @@
 #include "attcal/core/angle.hpp"
 #include "attcal/core/error.hpp"
 #include "attcal/gnss/satellite.hpp"
-#include "trial_steps.hpp"
 
 namespace attcal::trial {
 
@@ -49,7 +48,7 @@ std::vector<io::PositionLog> baseline_positions(const gnss::BaselineRun& baselin
     r1.cov_ecef_m2.setZero();
     r1.quality = io::PositionQuality::fixed;
     r1.line = e.lines[0];
-    const Eigen::MatrixXd& cov = e.fixed ? e.fixed_covariance_m2 : e.float_covariance_m2;
+    const Eigen::MatrixXd& cov = e.covariance();
     for (std::size_t a = 1; a < n; ++a) {
       if (!e.present[a - 1]) continue;
       io::PositionRecord& r = logs[a].records.emplace_back();
@@ -76,23 +75,15 @@ void attach_baseline_covariances(AssembledEpochs& epochs, const AttitudeRun& run
     if (g.antenna.empty() || g.antenna[0] == nullptr) continue;
     const auto i = static_cast<std::size_t>(g.antenna[0] - antenna1.data());
     assert(i < run.baselines->epochs.size());
-    const gnss::BaselineEpoch& e = run.baselines->epochs[i];
-    g.baseline_covariance_ecef_m2 = e.fixed ? &e.fixed_covariance_m2 : &e.float_covariance_m2;
+    g.baseline_covariance_ecef_m2 = &run.baselines->epochs[i].covariance();
   }
 }
 
 AttitudeRun run_raw_attitude(const io::Survey& survey) {
-  AttitudeRun run;
-  run.geometry = antenna_geometry(survey);
-  run.baselines = std::make_shared<const gnss::BaselineRun>(survey_baselines(survey));
-  run.positions = baseline_positions(*run.baselines, survey);
-  AssembledEpochs assembled = assemble_epochs(run.positions, survey.gnss.max_time_offset_s);
-  attach_baseline_covariances(assembled, run);
-  run.duplicate_records = std::move(assembled.duplicates);
-  const SolveOptions options = solve_options(survey);
-  run.epochs.reserve(assembled.epochs.size());
-  for (const GnssEpoch& epoch : assembled.epochs) detail::add_epoch(run, solve_epoch(epoch, run.geometry, options));
-  return run;
+  auto baselines = std::make_shared<const gnss::BaselineRun>(survey_baselines(survey));
+  std::vector<io::PositionLog> positions = baseline_positions(*baselines, survey);
+  return solve_attitude(std::move(positions), antenna_geometry(survey), solve_options(survey),
+                        survey.gnss.max_time_offset_s, std::move(baselines));
 }
 
 }  // namespace attcal::trial

@@ -168,6 +168,8 @@ struct BaselineEpoch {
     const auto i = static_cast<std::size_t>(a - 1);
     return baseline_fixed[i] ? fixed_ecef_m[i] : float_ecef_m[i];
   }
+  /// The joint covariance of the epoch's estimate: fixed when the epoch fixed, else float.
+  const Eigen::MatrixXd& covariance() const { return fixed ? fixed_covariance_m2 : float_covariance_m2; }
 };
 
 class BaselineFilter {

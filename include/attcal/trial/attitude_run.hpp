@@ -42,8 +42,11 @@ AntennaGeometry antenna_geometry(const io::Survey& survey);
 /// and solves every epoch.
 AttitudeRun run_attitude(const io::Survey& survey);
 
-/// Solves epochs from position logs already read (one per antenna, survey order).
+/// Solves epochs from position logs already read (one per antenna, survey order); from raw
+/// GNSS, `baselines` are the carrier-phase baselines the logs were made of (raw_gnss.hpp),
+/// whose joint covariances the epochs then use.
 AttitudeRun solve_attitude(std::vector<io::PositionLog> positions, const AntennaGeometry& geometry,
-                           const SolveOptions& options, double max_time_offset_s);
+                           const SolveOptions& options, double max_time_offset_s,
+                           std::shared_ptr<const gnss::BaselineRun> baselines = nullptr);
 
 }  // namespace attcal::trial
