@@ -85,8 +85,9 @@ TEST_F(RawGnssTrial, EveryEpochRecordIsUsedOrCounted) {
     std::size_t records = 0;
     for (std::string line; std::getline(in, line);) records += line.rfind("> ", 0) == 0 ? 1 : 0;
     const io::PositionLog& log = run_->attitude.positions[a];
+    // The file's epoch records, counted here, are the records used and those counted.
+    EXPECT_EQ(log.records.size() + log.rejected.total(), records) << survey_->antennas[a].name;
     EXPECT_EQ(log.data_lines, records) << survey_->antennas[a].name;
-    EXPECT_EQ(log.data_lines, log.records.size() + log.rejected.total()) << survey_->antennas[a].name;
   }
   const report::EpochAccount& e = run_->epochs;
   EXPECT_EQ(e.gnss, run_->attitude.positions[0].records.size());  // one epoch per antenna-1 epoch
