@@ -17,12 +17,12 @@
 #include "attcal/core/error.hpp"
 #include "attcal/gnss/baseline_filter.hpp"
 #include "attcal/gnss/baselines_csv.hpp"
+#include "attcal/gnss/system_choice.hpp"
 #include "attcal/io/survey.hpp"
 #include "attcal/trial/baseline_outputs.hpp"
 #include "attcal/trial/raw_gnss.hpp"
 #include "output_dir.hpp"
 #include "command.hpp"
-#include "system_letters.hpp"
 
 namespace attcal::cli {
 
@@ -95,7 +95,7 @@ Runner add_baselines_command(CLI::App& app) {
       options.kinematic = !o->static_mode;
       options.elevation_mask_rad = deg_to_rad(o->elevation_mask_deg);
       options.signals = o->signals;
-      const SystemChoice systems = parse_system_letters(o->systems, /*glonass=*/false);
+      const gnss::SystemChoice systems = gnss::parse_system_letters(o->systems, /*glonass=*/false);
       options.systems = systems.systems;
       for (std::size_t k = 0; k < o->obs.size(); ++k) info.names.push_back("A" + std::to_string(k + 1));
       info.inputs = o->obs;

@@ -3,7 +3,7 @@
 
 #include <fmt/format.h>
 
-#include "attcal/gnss/satellite.hpp"
+#include "attcal/gnss/system_choice.hpp"
 #include "attcal/trial/outputs.hpp"
 
 namespace attcal::trial {
@@ -39,10 +39,7 @@ gnss::BaselineOutputInfo baseline_output_info(const io::Survey& survey) {
   }
   info.inputs.insert(info.inputs.end(), survey.gnss.navigation.begin(), survey.gnss.navigation.end());
   info.elevation_mask_deg = survey.gnss.elevation_mask_deg;
-  for (const char c : survey.gnss.systems) {
-    gnss::System s;
-    if (gnss::system_from_letter(c, s)) info.systems += (info.systems.empty() ? "" : " ") + std::string(gnss::system_name(s));
-  }
+  info.systems = gnss::parse_system_letters(survey.gnss.systems, /*glonass=*/false).names;
   info.kinematic = survey.gnss.kinematic;
   return info;
 }

@@ -4,8 +4,7 @@
 #include <cassert>
 
 #include "attcal/core/angle.hpp"
-#include "attcal/core/error.hpp"
-#include "attcal/gnss/satellite.hpp"
+#include "attcal/gnss/system_choice.hpp"
 
 namespace attcal::trial {
 
@@ -13,12 +12,7 @@ gnss::BaselineFilterOptions baseline_options(const io::Survey& survey) {
   const io::GnssSection& g = survey.gnss;
   gnss::BaselineFilterOptions o;
   o.elevation_mask_rad = deg_to_rad(g.elevation_mask_deg);
-  o.systems.fill(false);
-  for (const char c : g.systems) {
-    gnss::System s;
-    if (!gnss::system_from_letter(c, s)) throw InputError(survey.path, g.line, "[gnss].systems: unknown letter");
-    o.systems[static_cast<std::size_t>(gnss::system_index(s))] = true;
-  }
+  o.systems = gnss::parse_system_letters(g.systems, /*glonass=*/false).systems;  // checked by the survey reader
   o.signals = g.signals;
   o.kinematic = g.kinematic;
   o.ratio_threshold = g.ratio_threshold;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The gnss verbs' --systems option: satellite systems by RINEX letter (G R E C J I).
+/// @file
+/// Satellite systems chosen by RINEX letter (G R E C J I): the gnss verbs' --systems option and
+/// the survey's [gnss] systems.
 
 #include <array>
 #include <string>
@@ -8,10 +10,10 @@
 #include "attcal/core/error.hpp"
 #include "attcal/gnss/satellite.hpp"
 
-namespace attcal::cli {
+namespace attcal::gnss {
 
 struct SystemChoice {
-  std::array<bool, gnss::kSystemCount> systems{};  ///< by gnss::system_index
+  std::array<bool, kSystemCount> systems{};  ///< by system_index
   std::string names;                               ///< "GPS Galileo ...", for the outputs' headers
 };
 
@@ -22,18 +24,18 @@ inline SystemChoice parse_system_letters(const std::string& letters, bool glonas
   const std::string accepted = glonass ? "G R E C J I" : "G E C J I";
   SystemChoice choice;
   for (char c : letters) {
-    gnss::System s;
-    if (!gnss::system_from_letter(c, s) || s == gnss::System::sbas) {
+    System s;
+    if (!system_from_letter(c, s) || s == System::sbas) {
       throw InputError("--systems: '" + std::string(1, c) + "' is not one of " + accepted);
     }
-    if (s == gnss::System::glonass && !glonass) {
+    if (s == System::glonass && !glonass) {
       throw InputError("--systems: 'R': GLONASS is not supported (FDMA double differences need its "
                        "inter-frequency biases)");
     }
-    choice.systems[static_cast<std::size_t>(gnss::system_index(s))] = true;
-    choice.names += (choice.names.empty() ? "" : " ") + std::string(gnss::system_name(s));
+    choice.systems[static_cast<std::size_t>(system_index(s))] = true;
+    choice.names += (choice.names.empty() ? "" : " ") + std::string(system_name(s));
   }
   return choice;
 }
 
-}  // namespace attcal::cli
+}  // namespace attcal::gnss
