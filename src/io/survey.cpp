@@ -348,12 +348,7 @@ void read_reference(const TableReader& t, Survey& s) {
   t.allow();
   ReferenceSection r;
   r.source = read_source(t, s);
-  if (const toml::array* files = t.array("clock_files")) {
-    for (const toml::node& n : *files) {
-      if (!n.is_string()) throw InputError(s.path, t.line_of("clock_files"), "[reference].clock_files must be file names");
-      r.clock_files.push_back(resolve(s.dir, n.as_string()->get()));
-    }
-  }
+  for (const std::string& file : read_strings(t, "clock_files", "file names")) r.clock_files.push_back(resolve(s.dir, file));
   s.reference = std::move(r);
 }
 
