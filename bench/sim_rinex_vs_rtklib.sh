@@ -4,8 +4,9 @@
 # vessel in raw GNSS: attcal simulate SCENARIO (default data/scenarios/rinex.toml: the paper's
 # antennas, 15 min at 1 Hz, GPS L1/L2 and Galileo E1/E5b from the mosaic-X5 base.nav, noise,
 # multipath, receiver clocks of up to 1 ms, 3 cycle slips per antenna), then
-#   - attcal baselines A1 A2 A3 A4 (all three baselines in one filter, 15 deg mask),
-#   - attcal baselines DIR/survey.toml ("attcal+h": the same with the surveyed hull, the
+#   - attcal baselines A1 A2 A3 A4 (all three baselines in one filter, 15 deg mask, the default
+#     fix-and-hold), and again with --ambiguity-mode continuous ("attcal-c": RTKLIB's mode here),
+#   - attcal baselines DIR/survey.toml ("attcal+h": the default with the surveyed hull, the
 #     rigid-body test of fixed candidates, survey sigma_m 5 mm), and
 #   - rnx2rtkp with ../shared/data/gnss-real/rtklib-reference/movingbase.conf (movingbase,
 #     L1+L2, continuous AR, ratio 3, 15 deg mask), one run per baseline A1 -> Ak.
@@ -31,6 +32,8 @@ py=/usr/bin/python3
 nav=$("$py" -c 'import json,sys; print(json.load(open(sys.argv[1]))["rinex"]["navigation"])' "$tmp/sim/truth.json")
 obs=$tmp/sim/rinex
 "$attcal" baselines "$obs/A1.obs" "$obs/A2.obs" "$obs/A3.obs" "$obs/A4.obs" --nav "$nav" --out "$tmp/a" --quiet
+"$attcal" baselines "$obs/A1.obs" "$obs/A2.obs" "$obs/A3.obs" "$obs/A4.obs" --nav "$nav" --out "$tmp/c" --quiet \
+  --ambiguity-mode continuous
 "$attcal" baselines "$tmp/sim/survey.toml" --out "$tmp/h" --quiet  # with the surveyed hull
 for k in 2 3 4; do
   rnx2rtkp -k "$ref/movingbase.conf" -o "$tmp/r_A$k.pos" "$obs/A$k.obs" "$obs/A1.obs" "$nav" >/dev/null 2>&1
@@ -74,7 +77,7 @@ print(f"{len(tags)} epochs of antenna 1; errors of fixed epochs against the trut
 print(f"  {'':9} {'baseline':8} {'fixed':>17} {'RMS 3-D':>10} {'RMS length':>11} {'> 5 cm':>7} {'max 3-D':>12}")
 print(f"  (RMS over the fixed epochs within 5 cm)")
 for k in (2, 3, 4):
-    for prog, path in (("attcal", f"{tmp}/a/A{k}.pos"), ("attcal+h", f"{tmp}/h/A{k}.pos"),
+    for prog, path in (("attcal", f"{tmp}/a/A{k}.pos"), ("attcal-c", f"{tmp}/c/A{k}.pos"), ("attcal+h", f"{tmp}/h/A{k}.pos"),
                        ("rnx2rtkp", f"{tmp}/r_A{k}.pos")):
         rows, origin = read_pos(path)
         fixed, e3, el, wrong = 0, [], [], 0

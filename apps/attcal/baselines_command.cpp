@@ -34,6 +34,7 @@ Runner add_baselines_command(CLI::App& app) {
     std::vector<std::string> nav;
     std::string out;
     bool static_mode = false;
+    std::string ambiguity_mode = "fix-and-hold";
     double elevation_mask_deg = 15.0;
     std::string systems = "GECJ";
     std::vector<std::string> signals;
@@ -57,6 +58,10 @@ Runner add_baselines_command(CLI::App& app) {
   std::vector<CLI::Option*> settings;
   settings.push_back(sub->add_flag("--static", o->static_mode,
                                    "The antennas do not move: baselines constant over the run (default kinematic)"));
+  settings.push_back(sub->add_option("--ambiguity-mode", o->ambiguity_mode,
+                                     "fix-and-hold (default: accepted integers fed back to the float filter) or "
+                                     "continuous (not fed back), as RTKLIB's pos2-armode")
+                         ->check(CLI::IsMember({"fix-and-hold", "continuous"})));
   settings.push_back(sub->add_option("--elevation-mask", o->elevation_mask_deg, "Elevation mask, degrees (default 15)")
                          ->check(CLI::Range(0.0, 89.9)));
   settings.push_back(sub->add_option("--systems", o->systems,
@@ -93,6 +98,7 @@ Runner add_baselines_command(CLI::App& app) {
       if (nav->count() == 0) throw InputError("--nav is required with observation files");
       if (o->out.empty()) throw InputError("--out is required with observation files");
       options.kinematic = !o->static_mode;
+      options.ambiguity_mode = o->ambiguity_mode == "continuous" ? AmbiguityMode::continuous : AmbiguityMode::fix_and_hold;
       options.elevation_mask_rad = deg_to_rad(o->elevation_mask_deg);
       options.signals = o->signals;
       const gnss::SystemChoice systems = gnss::parse_system_letters(o->systems, /*glonass=*/false);
@@ -103,6 +109,7 @@ Runner add_baselines_command(CLI::App& app) {
       info.elevation_mask_deg = o->elevation_mask_deg;
       info.systems = systems.names;
       info.kinematic = options.kinematic;
+      info.ambiguity_mode = options.ambiguity_mode;
     }
     const BaselineRun run = process_baselines(o->obs, o->nav, options);
     trial::write_baseline_files(run, info, dir);

@@ -41,6 +41,7 @@ std::string BaselineFilterOptions::validate() const {
   if (!(elevation_mask_rad >= 0.0 && elevation_mask_rad < kPi / 2)) return "elevation mask outside [0, 90) degrees";
   if (!(kinematic_sigma_m > 0.0)) return "kinematic_sigma_m must be > 0";
   if (!(ratio_threshold >= 1.0)) return "ratio_threshold must be >= 1";
+  if (!(hold_variance_cycles2 > 0.0)) return "hold_variance_cycles2 must be > 0";
   if (!(gf_slip_threshold_m > 0.0) || !(doppler_slip_threshold_cycles > 0.0)) return "slip thresholds must be > 0";
   if (!(pairing_tolerance_s > 0.0)) return "pairing_tolerance_s must be > 0";
   if (!(atmosphere_min_length_m >= 0.0)) return "atmosphere_min_length_m must be >= 0";
@@ -360,9 +361,10 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
   // Integer resolution of the epoch's DD ambiguities a = T N.
   std::vector<std::pair<int, int>> t_rows;  // (state of N_s, state of N_r)
   std::vector<int> t_antenna;                // the antenna of each
+  std::vector<std::pair<SatelliteId, SatelliteId>> t_pair;  // its (satellite, reference)
   for (const DoubleDifference& d : dds.dd)
     if (d.kind == DdKind::phase)
-      t_antenna.push_back(d.antenna), t_rows.emplace_back(ambiguity_index_.at({d.antenna, d.sat, d.signal}), ambiguity_index_.at({d.antenna, d.reference, d.signal}));
+      t_antenna.push_back(d.antenna), t_pair.emplace_back(d.sat, d.reference), t_rows.emplace_back(ambiguity_index_.at({d.antenna, d.sat, d.signal}), ambiguity_index_.at({d.antenna, d.reference, d.signal}));
   out.ambiguities = static_cast<int>(t_rows.size());
   if (t_rows.size() >= 4) {
     const auto na = static_cast<Eigen::Index>(t_rows.size());
@@ -397,14 +399,17 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
       const double ratio = c.squared_norms[0] > 0.0 ? c.squared_norms[1] / c.squared_norms[0]
                                                     : std::numeric_limits<double>::infinity();
       if (subset.size() == t_rows.size()) out.ratio = ratio;
-      // Accepted when the ratio passes and every antenna with phases at this epoch keeps 4
-      // fixed ambiguities (its baseline over-determined by fixed phases).
-      std::vector<int> per_antenna(static_cast<std::size_t>(antennas_), 0), present_antenna(static_cast<std::size_t>(antennas_), 0);
-      for (const Eigen::Index i : subset) ++per_antenna[static_cast<std::size_t>(t_antenna[static_cast<std::size_t>(i)])];
+      // Accepted when the ratio passes and every antenna with phases at this epoch keeps fixed
+      // ambiguities of 4 satellite pairs: 4 lines of sight whose fixed phases over-determine
+      // its 3 coordinates (ambiguities of one pair on several signals fix one direction only).
+      std::vector<std::set<std::pair<SatelliteId, SatelliteId>>> pairs(static_cast<std::size_t>(antennas_));
+      std::vector<int> present_antenna(static_cast<std::size_t>(antennas_), 0);
+      for (const Eigen::Index i : subset)
+        pairs[static_cast<std::size_t>(t_antenna[static_cast<std::size_t>(i)])].insert(t_pair[static_cast<std::size_t>(i)]);
       for (const int a : t_antenna) present_antenna[static_cast<std::size_t>(a)] = 1;
       bool every_baseline = true;
       for (int a = 1; a < antennas_; ++a)
-        if (present_antenna[static_cast<std::size_t>(a)] && per_antenna[static_cast<std::size_t>(a)] < 4) every_baseline = false;
+        if (present_antenna[static_cast<std::size_t>(a)] && pairs[static_cast<std::size_t>(a)].size() < 4) every_baseline = false;
       if (!every_baseline) break;
       if (ratio >= options_.ratio_threshold) {
         const Eigen::LDLT<Eigen::MatrixXd> ql(q_s);
@@ -425,6 +430,18 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
           out.ambiguities_fixed = static_cast<int>(ns);
           out.fixed_covariance_m2 = std::move(p_fixed);
           out.fixed_ecef_m = std::move(baselines);
+          if (options_.ambiguity_mode == AmbiguityMode::fix_and_hold) {
+            // The hold: the fixed a_S as observations of T_S x with variance sigma_h^2 I, a
+            // Kalman update (Gelb Table 4.2-1) with H P H^T = Q_s and P H^T = P T_S^T.
+            Eigen::MatrixXd pt_s(n, ns);
+            for (Eigen::Index i = 0; i < ns; ++i) pt_s.col(i) = pt.col(subset[static_cast<std::size_t>(i)]);
+            Eigen::MatrixXd s_hold = q_s;
+            s_hold.diagonal().array() += options_.hold_variance_cycles2;
+            const Eigen::LLT<Eigen::MatrixXd> sh(s_hold);
+            x_ += pt_s * sh.solve(c.candidates[0] - a_s);
+            p_ -= pt_s * sh.solve(pt_s.transpose());
+            p_ = (0.5 * (p_ + p_.transpose())).eval();
+          }
           break;
         }
         ++out.rigid_body_rejections;

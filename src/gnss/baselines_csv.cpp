@@ -112,7 +112,7 @@ std::string format_baseline_pos(const BaselineRun& run, const BaselineOutputInfo
   std::snprintf(buf, sizeof buf, "%% elev mask : %.1f deg\n", info.elevation_mask_deg);
   s += buf;
   s += "% ephemeris : Broadcast\n% navi sys  : " + info.systems + "\n";
-  s += "% amb res   : Continuous\n";
+  s += std::string("% amb res   : ") + (info.ambiguity_mode == AmbiguityMode::fix_and_hold ? "Fix and Hold" : "Continuous") + "\n";
   s += "% rover     : " + info.names[i + 1] + ", base: " + info.names[0] + "\n";
   const Eigen::Vector3d& o = run.antenna1_mean_ecef_m;
   std::snprintf(buf, sizeof buf, "%% ref pos   : %14.4f %14.4f %14.4f\n%%\n", o(0), o(1), o(2));

@@ -278,6 +278,7 @@ void read_gnss(const TableReader& t, Survey& s) {
   }
   g.kinematic = t.choice("motion", true, {{"kinematic", true}, {"static", false}});
   g.ratio_threshold = t.checked("ratio_threshold", g.ratio_threshold);
+  g.hold_ambiguities = t.choice("ambiguity_mode", true, {{"fix-and-hold", true}, {"continuous", false}});
   g.rigid_body = t.boolean("rigid_body").value_or(g.rigid_body);
 }
 

@@ -130,6 +130,9 @@ std::vector<SurveySection> make_schema() {
                            "`rinex`: `kinematic` (the vessel moves) or `static` (the antennas stand still, e.g. at "
                            "the dock)")),
                 rinex(number("ratio_threshold", closed(1.0, 1000.0), "3", "`rinex`: LAMBDA's ratio test of the integers")),
+                rinex(word("ambiguity_mode", {"fix-and-hold", "continuous"}, "\"fix-and-hold\"",
+                           "`rinex`: `fix-and-hold` (accepted integers are fed back to the float filter) or "
+                           "`continuous` (they are not), as RTKLIB's `pos2-armode` (`docs/gnss.md`)")),
                 rinex(flag("rigid_body", "true",
                            "`rinex`: integers are accepted only when the fixed baselines have the shape of the "
                            "surveyed antennas (chi-square test, `docs/gnss.md`)"))}});

@@ -183,10 +183,11 @@ std::string trial_section(const HtmlReportInput& in) {
   if (sv.gnss.format == io::GnssFormat::rinex) {
     row("GNSS baselines",
         fmt::format("{}: carrier-phase baselines from antenna 1 in one filter ({}, elevation mask {:g}&deg;, systems {}), "
-                    "LAMBDA ratio {:g}{}, their joint covariance; minimum quality {}",
+                    "LAMBDA ratio {:g}{}, {}, their joint covariance; minimum quality {}",
                     gnss_format(sv.gnss.format), sv.gnss.kinematic ? "kinematic" : "static", sv.gnss.elevation_mask_deg,
                     escape(sv.gnss.systems), sv.gnss.ratio_threshold,
-                    sv.gnss.rigid_body ? " and the rigid-body test" : "", to_string(sv.gnss.min_quality)));
+                    sv.gnss.rigid_body ? " and the rigid-body test" : "",
+                    sv.gnss.hold_ambiguities ? "fix-and-hold" : "continuous", to_string(sv.gnss.min_quality)));
   } else {
     row("GNSS positions", fmt::format("{}, minimum quality {}, {} baseline covariance, epochs matched within {:g} ms",
                                       gnss_format(sv.gnss.format), to_string(sv.gnss.min_quality),

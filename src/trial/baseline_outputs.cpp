@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "attcal/gnss/system_choice.hpp"
+#include "attcal/trial/raw_gnss.hpp"
 #include "attcal/trial/outputs.hpp"
 
 namespace attcal::trial {
@@ -41,6 +42,7 @@ gnss::BaselineOutputInfo baseline_output_info(const io::Survey& survey) {
   info.elevation_mask_deg = survey.gnss.elevation_mask_deg;
   info.systems = gnss::parse_system_letters(survey.gnss.systems, /*glonass=*/false).names;
   info.kinematic = survey.gnss.kinematic;
+  info.ambiguity_mode = baseline_options(survey).ambiguity_mode;
   return info;
 }
 
@@ -71,8 +73,10 @@ std::string baselines_markdown(const gnss::BaselineRun& run, const gnss::Baselin
   const Tally t = tally(run, info.names.size());
   const auto share = [](std::size_t part, std::size_t whole) { return whole == 0 ? 0.0 : 100.0 * static_cast<double>(part) / static_cast<double>(whole); };
   std::string md = "## GNSS baselines\n\n";
-  md += fmt::format("Carrier-phase baselines from antenna {} ({}, {}, elevation mask {:g} deg): {} epochs, {} fixed ({:.1f} %).\n\n",
-                    info.names[0], info.kinematic ? "kinematic" : "static", info.systems, info.elevation_mask_deg,
+  md += fmt::format("Carrier-phase baselines from antenna {} ({}, {}, {}, elevation mask {:g} deg): {} epochs, {} fixed ({:.1f} %).\n\n",
+                    info.names[0], info.kinematic ? "kinematic" : "static",
+                    info.ambiguity_mode == gnss::AmbiguityMode::fix_and_hold ? "fix-and-hold" : "continuous", info.systems,
+                    info.elevation_mask_deg,
                     run.epochs.size(), t.fixed, share(t.fixed, run.epochs.size()));
   md += "| baseline | epochs | fixed | share |\n|---|---|---|---|\n";
   for (std::size_t k = 1; k < info.names.size(); ++k) {

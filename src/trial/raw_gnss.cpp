@@ -16,6 +16,7 @@ gnss::BaselineFilterOptions baseline_options(const io::Survey& survey) {
   o.signals = g.signals;
   o.kinematic = g.kinematic;
   o.ratio_threshold = g.ratio_threshold;
+  o.ambiguity_mode = g.hold_ambiguities ? gnss::AmbiguityMode::fix_and_hold : gnss::AmbiguityMode::continuous;
   if (g.rigid_body) {
     gnss::RigidBody body;
     for (const io::SurveyAntenna& a : survey.antennas) body.bf_m.push_back(a.xyz_m);

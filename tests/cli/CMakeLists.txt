@@ -94,7 +94,7 @@ attcal_cli_test(baselines_survey_and_option 2 "--systems: the survey's \\[gnss\\
 add_test(NAME cli.rinex_simulate COMMAND attcal simulate ${PROJECT_SOURCE_DIR}/data/scenarios/rinex.toml --out sim-rinex
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli.rinex_simulate PROPERTIES LABELS cli FIXTURES_SETUP sim_rinex)
-attcal_cli_test(rinex_run 0 "## GNSS baselines.*A1-A4 \\| 9[0-9][0-9] \\| 8[0-9][0-9] .*observations A4 .*Wrote .*baselines.csv"
+attcal_cli_test(rinex_run 0 "## GNSS baselines.*A1-A4 \\| 9[0-9][0-9] \\| (8[0-9][0-9]|900) .*observations A4 .*Wrote .*baselines.csv"
                 run sim-rinex/survey.toml)
 attcal_cli_test(rinex_baselines 0 "antenna-1 epochs processed.*rigid-body test"
                 baselines sim-rinex/survey.toml --out sim-rinex/baselines)

@@ -85,6 +85,7 @@ TEST(BaselineGeonet, RtklibsModelGivesRtklibsBaselineEpochByEpoch) {
   // G1C and G2P, both used: as many code as phase DDs, half of them per band.
   BaselineFilterOptions o = static_gps();
   o.ionosphere_sigma_m_per_km = 0.0;
+  o.ambiguity_mode = AmbiguityMode::continuous;  // as geo_static.pos
   const BaselineRun r = run(o);
   expect_accounting(r);
   EXPECT_TRUE(r.troposphere);
@@ -122,12 +123,15 @@ TEST(BaselineGeonet, RtklibsModelGivesRtklibsBaselineEpochByEpoch) {
 }
 
 TEST(BaselineGeonet, IonosphereEstimatedStaysFixedWithinOneCentimetre) {
-  // The default for 3.3 km: troposphere and ionosphere states (6), 2 mm/km.
+  // The default for 3.3 km: troposphere and ionosphere states (6), 2 mm/km; continuous
+  // fixing, in which the test below was derived (fix-and-hold: the last test).
+  BaselineFilterOptions with = static_gps();
+  with.ambiguity_mode = AmbiguityMode::continuous;
   double seconds = 0.0;
-  const BaselineRun r = run(static_gps(), &seconds);
+  const BaselineRun r = run(with, &seconds);
   expect_accounting(r);
   EXPECT_TRUE(r.troposphere);
-  BaselineFilterOptions without = static_gps();
+  BaselineFilterOptions without = with;
   without.ionosphere_sigma_m_per_km = 0.0;
   const BaselineRun r0 = run(without);
   ASSERT_EQ(r.epochs.size(), r0.epochs.size());
@@ -161,6 +165,20 @@ TEST(BaselineGeonet, IonosphereEstimatedStaysFixedWithinOneCentimetre) {
   EXPECT_EQ(fixed, peer.size());
   EXPECT_NEAR(last.fixed_ecef_m[0].norm(), 3335.3892, 0.01);  // issue 9
   EXPECT_LT(m2, 16.27);
+}
+
+// The defaults as they stand (ionospheric states, fix-and-hold): every epoch RTKLIB fixes
+// fixed, the final length within the issue's centimetre of RTKLIB's static answer.
+TEST(BaselineGeonet, FixAndHoldFixesEveryEpochWithinOneCentimetre) {
+  const BaselineRun r = run(static_gps());
+  expect_accounting(r);
+  std::size_t fixed = 0;
+  for (const BaselineEpoch& e : r.epochs) fixed += e.fixed ? 1 : 0;
+  ASSERT_TRUE(r.epochs.back().fixed);
+  std::printf("fix-and-hold: %zu/%zu fixed, final length %.4f m (RTKLIB 3335.3892)\n", fixed, r.epochs.size(),
+              r.epochs.back().fixed_ecef_m[0].norm());
+  EXPECT_EQ(fixed, rtklib().size());
+  EXPECT_NEAR(r.epochs.back().fixed_ecef_m[0].norm(), 3335.3892, 0.01);  // issue 9
 }
 
 }  // namespace

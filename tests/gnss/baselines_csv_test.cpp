@@ -188,5 +188,13 @@ TEST_F(BaselinesOutput, PosReadBackEqualsCsv) {
   }
 }
 
+// The .pos header names the ambiguity mode in RTKLIB's words ("% amb res").
+TEST_F(BaselinesOutput, PosHeaderNamesTheAmbiguityMode) {
+  BaselineOutputInfo info = *info_;
+  EXPECT_NE(format_baseline_pos(*run_, info, 1).find("\n% amb res   : Fix and Hold\n"), std::string::npos);
+  info.ambiguity_mode = AmbiguityMode::continuous;
+  EXPECT_NE(format_baseline_pos(*run_, info, 1).find("\n% amb res   : Continuous\n"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace attcal::gnss

@@ -123,7 +123,7 @@ std::string rinex_survey() {
   t.replace(t.find(format), format.size(),
             "format = \"rinex\"\nnavigation = [\"nav/brdc.nav\", \"/abs/glo.nav\"]\nsystems = \"GE\"\n"
             "signals = [\"G1C\", \"E1C\"]\nmotion = \"static\"\nelevation_mask_deg = 10\nratio_threshold = 2.5\n"
-            "rigid_body = false");
+            "ambiguity_mode = \"continuous\"\nrigid_body = false");
   return t;
 }
 
@@ -139,6 +139,7 @@ TEST(Survey, RawObservations) {
   EXPECT_FALSE(s.gnss.kinematic);
   EXPECT_EQ(s.gnss.elevation_mask_deg, 10.0);
   EXPECT_EQ(s.gnss.ratio_threshold, 2.5);
+  EXPECT_FALSE(s.gnss.hold_ambiguities);
   EXPECT_FALSE(s.gnss.rigid_body);
   EXPECT_EQ(s.gnss.line, 21u);
 }
@@ -166,6 +167,8 @@ TEST(Survey, RawObservationErrorsNameTheLine) {
   expect_error(with("systems = \"GE\"", "systems = \"GX\""), "s.toml:24: [gnss].systems: 'X' is not one of G E C J I");
   expect_error(with("\"E1C\"]", "\"L1C\"]"), "s.toml:25: [gnss].signals: \"L1C\" is not a signal code");
   expect_error(with("\"E1C\"]", "1]"), "s.toml:25: [gnss].signals must be signal codes");
+  expect_error(with("\"continuous\"", "\"hold\""),
+               "s.toml:29: [gnss].ambiguity_mode = \"hold\" is not one of: fix-and-hold, continuous");
 }
 
 TEST(Survey, TwoAntennasAreNotEnough) {

@@ -9,6 +9,7 @@
 
 #include "attcal/geodesy/geodetic.hpp"
 #include "attcal/gnss/baseline_filter.hpp"
+#include "attcal/gnss/constants.hpp"
 #include "rinex_sim_support.hpp"
 
 namespace attcal::sim {
@@ -42,7 +43,7 @@ SimRun run_filter(const Scenario& sc, const std::string& dir, const gnss::Baseli
 // 19-25 cm in a DD, gives far more).
 struct Evaluation {
   std::size_t epochs = 0, fixed = 0, right = 0, wrong = 0;
-  double mean_q = 0.0;
+  double mean_q = 0.0, worst_m = 0.0;  // worst_m: the largest error of a fixed baseline
   Eigen::Vector3d rms_m = Eigen::Vector3d::Zero(), rms_at_tag_m = Eigen::Vector3d::Zero();
 };
 
@@ -78,6 +79,7 @@ Evaluation evaluate(const SimRun& r, const char* label) {
       const Eigen::Vector3d err = b - (it->second.x - r1.x);
       const Eigen::Matrix3d p = e.fixed_covariance_m2.block<3, 3>(3 * (a - 1), 3 * (a - 1));
       const double q = err.dot(p.llt().solve(err));
+      ev.worst_m = std::max(ev.worst_m, err.norm());
       if (q > kChi2Bound) {
         ++ev.wrong;
         std::printf("%s: wrong fix at %s, antenna %s: error ENU %.1f %.1f %.1f mm, e'P^-1 e %.0f, %d of %d "
@@ -103,11 +105,11 @@ Evaluation evaluate(const SimRun& r, const char* label) {
   const gnss::SlipCounts& c = r.run.counts.slips;
   std::printf("%s: %zu epochs, %zu fixed (%.2f %%), %zu fixed baselines right, %zu wrong, %d candidate sets refused "
               "by the rigid body; RMS error E %.2f N %.2f U %.2f mm (against the baseline at the tag instant E %.2f "
-              "N %.2f U %.2f mm); e'P^-1 e mean %.2f; slips found %zu (lli %zu gf %zu doppler %zu outage %zu), "
+              "N %.2f U %.2f mm); e'P^-1 e mean %.2f; worst error %.1f mm; slips found %zu (lli %zu gf %zu doppler %zu outage %zu), "
               "injected %zu\n",
               label, ev.epochs, ev.fixed, 100.0 * static_cast<double>(ev.fixed) / static_cast<double>(ev.epochs),
               ev.right, ev.wrong, rejections, ev.rms_m.x() * 1e3, ev.rms_m.y() * 1e3, ev.rms_m.z() * 1e3,
-              ev.rms_at_tag_m.x() * 1e3, ev.rms_at_tag_m.y() * 1e3, ev.rms_at_tag_m.z() * 1e3, ev.mean_q,
+              ev.rms_at_tag_m.x() * 1e3, ev.rms_at_tag_m.y() * 1e3, ev.rms_at_tag_m.z() * 1e3, ev.mean_q, ev.worst_m * 1e3,
               c.lli + c.geometry_free + c.doppler, c.lli, c.geometry_free, c.doppler, c.outage,
               r.summary.rinex.slips.size());
   return ev;
@@ -124,22 +126,37 @@ gnss::BaselineFilterOptions weighted_as(const RinexErrors& errors) {
 
 const RinexErrors kAllErrors{0.3, 0.002, 0.5, 0.003, 3};
 
-// Acceptance by the ratio test alone. Bounds:
+// The defaults (fix-and-hold, no hull). Bounds:
 //   - the fix rate at least 99 % (the target on the real pair);
-//   - at most 1 % of the fixed baselines wrong: partial fixing after a slip's reset can pass
-//     the ratio 3 with a wrong subset (it does here once, at 08:22:06, A3 5 cm off; with the
-//     surveyed hull as BaselineFilterOptions::rigid_body, sigma 5 mm, the rigid-body test
-//     passes that set too, so it is not run here);
+//   - no fixed baseline wrong: held integers resolve each reset ambiguity against its
+//     neighbours (in continuous mode a partial set of 24 of 78 ambiguities passes the ratio 3
+//     here at 08:22:06, just after A3's slip on G05, with A3 5 cm off; the next test);
 //   - the mean of e^T P^-1 e over the right ones: 3, its standard error sqrt(6 / N_eff) with
 //     the multipath correlated over 60 s, N_eff = 3 baselines x 180 s / 120 s = 4.5 at the
 //     least: below 3 + 3 sqrt(6 / 4.5) = 6.5.
 TEST(RinexSimulationBaselines, FixedBaselinesAtTheNoiseLevel) {
   const Scenario sc = rinex_scenario(180.0, kAllErrors, 5);
-  const Evaluation ev = evaluate(run_filter(sc, fresh_dir(), weighted_as(kAllErrors)), "ratio test");
+  const Evaluation ev = evaluate(run_filter(sc, fresh_dir(), weighted_as(kAllErrors)), "fix-and-hold");
   ASSERT_GE(ev.epochs, 179U);
   EXPECT_GE(static_cast<double>(ev.fixed), 0.99 * static_cast<double>(ev.epochs));
-  EXPECT_LE(static_cast<double>(ev.wrong), 0.01 * static_cast<double>(ev.right + ev.wrong));
+  EXPECT_EQ(ev.wrong, 0U);
   EXPECT_LT(ev.mean_q, 3.0 + 3.0 * std::sqrt(6.0 / 4.5));
+}
+
+// Continuous fixing on the shipped 15-minute scenario (data/scenarios/rinex.toml, default
+// weights), where resets after its 12 slips leave partial sets. A fixed baseline is right
+// within a few centimetres or wrong by a DD wavelength's order (19-25 cm): the bound is half
+// the shortest, 9.5 cm. A baseline whose fixed ambiguities span fewer than 4 satellite pairs is
+// fixed in fewer directions than its 3 coordinates, and the float's error stays in the rest:
+// accepted, such sets were 25-48 cm off here (12-13 ambiguities: 2 pairs on 2 signals).
+TEST(RinexSimulationBaselines, ContinuousPartialFixesFixEveryDirection) {
+  const Scenario sc = read_scenario(std::string(ATTCAL_SOURCE_DIR) + "/data/scenarios/rinex.toml");
+  gnss::BaselineFilterOptions o;  // attcal baselines' defaults, 15 degree mask
+  o.ambiguity_mode = gnss::AmbiguityMode::continuous;
+  const Evaluation ev = evaluate(run_filter(sc, fresh_dir(), o), "continuous");
+  ASSERT_GE(ev.epochs, 899U);
+  EXPECT_GE(static_cast<double>(ev.fixed), 0.98 * static_cast<double>(ev.epochs));
+  EXPECT_LT(ev.worst_m, 0.5 * gnss::constants::kSpeedOfLight / gnss::constants::kFreqL1);
 }
 
 // Slips without noise or multipath: nothing else moves the geometry-free combination (the

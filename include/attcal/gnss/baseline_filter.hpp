@@ -55,13 +55,26 @@
 /// are accepted when the ratio of their squared norms is at least ratio_threshold and, with a
 /// surveyed hull (rigid_body), the baselines fixed on the best pass the rigid-body test of
 /// rigid_body_check.hpp. When the full set fails either, the ambiguity of largest float variance is left out and the rest tried
-/// again (partial fixing), as long as every baseline with phases at the epoch keeps 4 of its
-/// ambiguities (the fewest fixed phases that over-determine its 3 coordinates); an epoch
+/// again (partial fixing), as long as every baseline with phases at the epoch keeps ambiguities
+/// of 4 satellite pairs (s, r) (the fewest lines of sight whose fixed phases over-determine its
+/// 3 coordinates; one pair's ambiguities on several signals fix a single direction, and a
+/// baseline fixed in fewer directions takes the rest from the float solution); an epoch
 /// where one has fewer is not fixed. The fixed
 /// baselines are conditioned on the integers [Teunissen 1995, eq. 8]:
 ///   b_fixed = b - P_bN T^T Q_aa^-1 (a_float - a_fixed),
 ///   P_b,fixed = P_bb - P_bN T^T Q_aa^-1 T P_Nb.
-/// Fixing is "continuous": the integers are not fed back to the float filter.
+///
+/// What the accepted integers do next (ambiguity_mode, RTKLIB's pos2-armode):
+///   - continuous: nothing; the float filter goes on alone;
+///   - fix-and-hold: they are fed back as observations of the float filter, a_S = T_S N with
+///     variance sigma_h^2 (hold_variance_cycles2) each, by the update above with H = T_S,
+///     z = a_fixed, R = sigma_h^2 I:
+///       x+ = x + P T_S^T (Q_s + R)^-1 (a_fixed - a_float),  P+ = P - P T_S^T (Q_s + R)^-1 T_S P.   (7)
+///     The float ambiguities then carry the phases' precision instead of the code's, whose
+///     multipath, correlated over tens of seconds, the filter weights as white noise: an
+///     ambiguity reset after a slip is resolved against held neighbours, where in continuous
+///     mode the whole set's float estimate, optimistic by that correlation, is searched again
+///     and weak partial sets can pass the ratio test with a wrong baseline.
 
 #include <Eigen/Core>
 #include <array>
@@ -81,6 +94,12 @@
 
 namespace attcal::gnss {
 
+/// What becomes of accepted integers (the file's comment above; RTKLIB's pos2-armode).
+enum class AmbiguityMode {
+  continuous,    ///< not fed back to the float filter
+  fix_and_hold,  ///< fed back as observations of the float filter, (7)
+};
+
 struct BaselineFilterOptions {
   DdWeighting weighting;
   /// Each antenna's line of sight above antenna 1's local level (its SPP position), [0, pi/2).
@@ -94,6 +113,9 @@ struct BaselineFilterOptions {
   bool kinematic = true;           ///< baselines re-initialised every epoch (else static)
   double kinematic_sigma_m = 30.0; ///< per axis, m (> 0)
   double ratio_threshold = 3.0;    ///< of the second-best to the best squared norm (>= 1)
+  AmbiguityMode ambiguity_mode = AmbiguityMode::fix_and_hold;
+  /// sigma_h^2 of (7), cycles^2 (> 0): RTKLIB's VAR_HOLDAMB.
+  double hold_variance_cycles2 = 0.001;
   double gf_slip_threshold_m = 0.05;           ///< > 0
   double doppler_slip_threshold_cycles = 1.0;  ///< > 0
   /// An ambiguity unobserved for longer is dropped; one back sooner is kept when the slip tests

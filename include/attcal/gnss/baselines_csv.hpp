@@ -46,6 +46,7 @@ struct BaselineOutputInfo {
   double elevation_mask_deg = 15.0;
   std::string systems;              ///< e.g. "GPS Galileo BeiDou QZSS"
   bool kinematic = true;
+  AmbiguityMode ambiguity_mode = AmbiguityMode::fix_and_hold;
 };
 
 /// The ENU rotation at antenna 1's mean single-point position: v_enu = R v_ecef.

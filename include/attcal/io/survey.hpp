@@ -57,6 +57,9 @@ struct GnssSection {
   std::vector<std::string> signals;     ///< RINEX signal codes with the system letter ("G1C"); empty: all
   bool kinematic = true;                ///< the antennas move (false: a static pair at the dock)
   double ratio_threshold = 3.0;         ///< LAMBDA's ratio test, [1, 1000]
+  /// ambiguity_mode "fix-and-hold": accepted integers fed back to the float filter (false:
+  /// "continuous"; gnss/baseline_filter.hpp).
+  bool hold_ambiguities = true;
   /// Fixed candidates are tested against the surveyed [antennas] (gnss/rigid_body_check.hpp).
   bool rigid_body = true;
   std::size_t line = 0;  ///< line of the [gnss] table, 0 when the file has none
