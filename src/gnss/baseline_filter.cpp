@@ -295,7 +295,10 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
     ionosphere_index_[key] = add_state(0.0, sigma * sigma);
   }
 
-  // Measurement update (5).
+  // Measurement update (5), one block of DDs at a time: DDs of different signals or kinds are
+  // uncorrelated (double_difference.hpp), and the sequential update by uncorrelated groups of
+  // measurements is the batch update [Gelb 1974, sec. 4.2] in n^2 m + n sum m_b^2 operations
+  // instead of n m^2 (m DDs in blocks of m_b, n states).
   const auto m = static_cast<Eigen::Index>(dds.dd.size());
   const auto n = x_.size();
   if (m > 0) {
@@ -306,21 +309,26 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
       int col = 0, is = -1, ir = -1, io_s = -1, io_r = -1;
       double lambda = 0.0, kappa = 0.0;  // kappa: +-(lambda / lambda_L1)^2 of (6)
       Eigen::Vector3d design;
+      // H's row times a state vector.
+      double times(const Eigen::VectorXd& x) const {
+        double h = design.dot(x.segment<3>(col));
+        if (is >= 0) h += lambda * (x(is) - x(ir));
+        if (io_s >= 0) h += kappa * (x(io_s) - x(io_r));
+        return h;
+      }
     };
     std::vector<Row> rows(static_cast<std::size_t>(m));
-    Eigen::VectorXd v(m);
-    Eigen::MatrixXd ph(n, m);  // P H^T
+    Eigen::VectorXd v(m);  // innovations at the predicted state
+    std::map<std::pair<DdKind, SignalId>, std::vector<Eigen::Index>> blocks;
     for (Eigen::Index i = 0; i < m; ++i) {
       const DoubleDifference& d = dds.dd[static_cast<std::size_t>(i)];
       Row& r = rows[static_cast<std::size_t>(i)];
       r.col = 3 * (d.antenna - 1);
       r.design = d.design;
-      double predicted = d.computed_m;
       if (d.kind == DdKind::phase) {
         r.is = ambiguity_index_.at({d.antenna, d.sat, d.signal});
         r.ir = ambiguity_index_.at({d.antenna, d.reference, d.signal});
         r.lambda = d.wavelength_m;
-        predicted += r.lambda * (x_(r.is) - x_(r.ir));
         ++out.phase_dd;
       } else {
         ++out.code_dd;
@@ -331,26 +339,41 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
         r.io_r = ionosphere_index_.at({d.antenna, d.reference});
         const double ratio = d.wavelength_m / kLambdaL1;
         r.kappa = (d.kind == DdKind::code ? 1.0 : -1.0) * ratio * ratio;
-        predicted += r.kappa * (x_(r.io_s) - x_(r.io_r));
       }
+      // computed_m is the range at the predicted baseline: H's baseline part adds nothing there.
+      double predicted = d.computed_m;
+      if (r.is >= 0) predicted += r.lambda * (x_(r.is) - x_(r.ir));
+      if (r.io_s >= 0) predicted += r.kappa * (x_(r.io_s) - x_(r.io_r));
       v(i) = d.observed_m - predicted;
-      ph.col(i) = p_.middleCols<3>(r.col) * r.design;
-      if (r.is >= 0) ph.col(i) += r.lambda * (p_.col(r.is) - p_.col(r.ir));
-      if (r.io_s >= 0) ph.col(i) += r.kappa * (p_.col(r.io_s) - p_.col(r.io_r));
+      blocks[{d.kind, d.signal}].push_back(i);
     }
-    Eigen::MatrixXd s = dds.covariance_m2;  // H P H^T + R
-    for (Eigen::Index i = 0; i < m; ++i) {
-      const Row& r = rows[static_cast<std::size_t>(i)];
-      Eigen::RowVectorXd hp = r.design.transpose() * ph.middleRows<3>(r.col);
-      if (r.is >= 0) hp += r.lambda * (ph.row(r.is) - ph.row(r.ir));
-      if (r.io_s >= 0) hp += r.kappa * (ph.row(r.io_s) - ph.row(r.io_r));
-      s.row(i) += hp;
+    const Eigen::VectorXd x_predicted = x_;
+    for (const auto& [kind_signal, index] : blocks) {
+      const auto mb = static_cast<Eigen::Index>(index.size());
+      const Eigen::VectorXd dx = x_ - x_predicted;
+      Eigen::VectorXd vb(mb);
+      Eigen::MatrixXd ph(n, mb);  // P H_b^T
+      for (Eigen::Index k = 0; k < mb; ++k) {
+        const Row& r = rows[static_cast<std::size_t>(index[static_cast<std::size_t>(k)])];
+        vb(k) = v(index[static_cast<std::size_t>(k)]) - r.times(dx);  // at the state the blocks before left
+        ph.col(k) = p_.middleCols<3>(r.col) * r.design;
+        if (r.is >= 0) ph.col(k) += r.lambda * (p_.col(r.is) - p_.col(r.ir));
+        if (r.io_s >= 0) ph.col(k) += r.kappa * (p_.col(r.io_s) - p_.col(r.io_r));
+      }
+      Eigen::MatrixXd s = dds.covariance_m2(index, index);  // H_b P H_b^T + R_b
+      for (Eigen::Index k = 0; k < mb; ++k) {
+        const Row& r = rows[static_cast<std::size_t>(index[static_cast<std::size_t>(k)])];
+        Eigen::RowVectorXd hp = r.design.transpose() * ph.middleRows<3>(r.col);
+        if (r.is >= 0) hp += r.lambda * (ph.row(r.is) - ph.row(r.ir));
+        if (r.io_s >= 0) hp += r.kappa * (ph.row(r.io_s) - ph.row(r.io_r));
+        s.row(k) += hp;
+      }
+      s = (0.5 * (s + s.transpose())).eval();  // eval: the sum must not read what it overwrites
+      const Eigen::LLT<Eigen::MatrixXd> sl(s);
+      const Eigen::MatrixXd k = sl.solve(ph.transpose()).transpose();  // K = P H_b^T S_b^-1
+      x_ += k * vb;
+      p_.noalias() -= k * ph.transpose();  // (I - K H_b) P
     }
-    s = (0.5 * (s + s.transpose())).eval();  // eval: the sum must not read what it overwrites
-    const Eigen::LLT<Eigen::MatrixXd> sl(s);
-    const Eigen::MatrixXd k = sl.solve(ph.transpose()).transpose();  // K = P H^T S^-1
-    x_ += k * v;
-    p_ -= k * ph.transpose();  // (I - K H) P
     p_ = (0.5 * (p_ + p_.transpose())).eval();
   }
 
@@ -569,7 +592,12 @@ BaselineRun process_baselines(const std::vector<std::string>& obs, const std::ve
   NavData nav = read_rinex_nav(nav_files[0]);
   for (std::size_t i = 1; i < nav_files.size(); ++i) merge_nav(nav, read_rinex_nav(nav_files[i]));
   const EphemerisStore store(nav);
-  const SinglePointPositioning spp(store);
+  // The single-point solutions (antenna 1's position, every receiver's clock) from the systems
+  // and above the mask the baselines use, as RTKLIB's navsys and elmask apply to both.
+  SppOptions spp_options;
+  spp_options.systems = options.systems;
+  spp_options.elevation_mask_rad = options.elevation_mask_rad;
+  const SinglePointPositioning spp(store, spp_options);
   const int n = static_cast<int>(obs.size());
   BaselineFilter filter(n, options);
   std::vector<RinexObsReader> readers;

@@ -31,8 +31,9 @@ void check_covariance(const Eigen::MatrixXd& q) {
 // L loses mu times column i (so |l_ij| <= 1/2 afterwards), Z likewise, and Z^-T gains mu times
 // column j in column i (Z_ij^-T = I + mu e_j e_i^T).
 void gauss_transformation(Decorrelation& r, Eigen::Index i, Eigen::Index j) {
-  const double mu = std::round(r.factors.lower(i, j));
-  if (mu == 0.0) return;
+  const double l = r.factors.lower(i, j);
+  if (std::abs(l) < 0.5) return;  // mu = 0, without the library call
+  const double mu = std::round(l);
   const Eigen::Index n = r.z.rows();
   r.factors.lower.col(j).tail(n - i) -= mu * r.factors.lower.col(i).tail(n - i);
   r.z.col(j) -= mu * r.z.col(i);

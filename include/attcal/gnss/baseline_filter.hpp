@@ -34,7 +34,8 @@
 ///
 /// Update: the Kalman measurement update [Gelb 1974, Table 4.2-1] x+ = x + K (z - h),
 /// K = P H^T (H P H^T + R)^-1, P+ = (I - K H) P (symmetrised; H has five non-zeros a row, seven with (6)), with R
-/// the DD covariance (4).
+/// the DD covariance (4), applied in turn to each block of DDs of one signal and kind (R is
+/// block-diagonal in them: the same update in exact arithmetic, at less cost).
 ///
 /// Cycle slips reset the ambiguities concerned (variance and value re-initialised): a slip
 /// found on any signal of a satellite at a receiver resets every ambiguity of that satellite
@@ -285,8 +286,9 @@ struct BaselineRun {
 };
 
 /// The baselines of antennas 2..N (observation files obs[1..]) to antenna 1 (obs[0]) with the
-/// broadcast ephemerides of `nav` (merged), epoch by epoch. Throws InputError for unreadable
-/// files or invalid options.
+/// broadcast ephemerides of `nav` (merged), epoch by epoch; the single-point solutions (antenna
+/// 1's position, the receivers' clocks) use the options' systems and elevation mask. Throws
+/// InputError for unreadable files or invalid options.
 BaselineRun process_baselines(const std::vector<std::string>& obs, const std::vector<std::string>& nav,
                               const BaselineFilterOptions& options = {});
 
