@@ -72,7 +72,7 @@ for variant in all L1; do
   if [ "$variant" = all ]; then
     conf=$ref/kinematic.conf
     opts=()
-    label="all signals (attcal GPS Galileo BeiDou QZSS; RTKLIB also GLONASS), L1+L2/E5b/B2I"
+    label="all systems (GPS GLONASS Galileo BeiDou QZSS), attcal all signals, RTKLIB L1+L2/E5b/B2I"
   else
     conf=$ref/kinematic_L1_gps.conf
     opts=(--systems G --signals G1C)

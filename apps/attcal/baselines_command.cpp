@@ -36,7 +36,7 @@ Runner add_baselines_command(CLI::App& app) {
     bool static_mode = false;
     std::string ambiguity_mode = "fix-and-hold";
     double elevation_mask_deg = 15.0;
-    std::string systems = "GECJ";
+    std::string systems = "GRECJ";
     std::vector<std::string> signals;
     bool quiet = false;
   };
@@ -65,8 +65,9 @@ Runner add_baselines_command(CLI::App& app) {
   settings.push_back(sub->add_option("--elevation-mask", o->elevation_mask_deg, "Elevation mask, degrees (default 15)")
                          ->check(CLI::Range(0.0, 89.9)));
   settings.push_back(sub->add_option("--systems", o->systems,
-                                     "Satellite systems by RINEX letter: G GPS, E Galileo, C BeiDou, J QZSS, I NavIC "
-                                     "(default GECJ; GLONASS is not supported)"));
+                                     "Satellite systems by RINEX letter: G GPS, R GLONASS, E Galileo, C BeiDou, J QZSS, I "
+                                     "NavIC (default GRECJ; GLONASS needs receivers of one make and model: equal "
+                                     "inter-frequency biases)"));
   settings.push_back(sub->add_option("--signals", o->signals,
                                      "Signals used, as RINEX codes with the system letter (G1C,E1C; default every "
                                      "signal with code and phase)")
@@ -101,7 +102,7 @@ Runner add_baselines_command(CLI::App& app) {
       options.ambiguity_mode = o->ambiguity_mode == "continuous" ? AmbiguityMode::continuous : AmbiguityMode::fix_and_hold;
       options.elevation_mask_rad = deg_to_rad(o->elevation_mask_deg);
       options.signals = o->signals;
-      const gnss::SystemChoice systems = gnss::parse_system_letters(o->systems, /*glonass=*/false);
+      const gnss::SystemChoice systems = gnss::parse_system_letters(o->systems);
       options.systems = systems.systems;
       for (std::size_t k = 0; k < o->obs.size(); ++k) info.names.push_back("A" + std::to_string(k + 1));
       info.inputs = o->obs;

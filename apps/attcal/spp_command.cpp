@@ -49,7 +49,7 @@ Runner add_spp_command(CLI::App& app) {
   return [o]() {
     SppOptions options;
     options.elevation_mask_rad = deg_to_rad(o->elevation_mask_deg);
-    const gnss::SystemChoice systems = gnss::parse_system_letters(o->systems, /*glonass=*/true);
+    const gnss::SystemChoice systems = gnss::parse_system_letters(o->systems);
     options.systems = systems.systems;
     NavData nav = read_rinex_nav(o->nav.front());
     for (std::size_t i = 1; i < o->nav.size(); ++i) merge_nav(nav, read_rinex_nav(o->nav[i]));

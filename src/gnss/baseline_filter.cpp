@@ -35,8 +35,6 @@ bool signal_selected(const BaselineFilterOptions& o, const SignalId& s) {
 }  // namespace
 
 std::string BaselineFilterOptions::validate() const {
-  if (systems[static_cast<std::size_t>(system_index(System::glonass))])
-    return "GLONASS is not supported (FDMA double differences need its inter-frequency biases)";
   if (systems[static_cast<std::size_t>(system_index(System::sbas))]) return "SBAS is not supported";
   if (!(elevation_mask_rad >= 0.0 && elevation_mask_rad < kPi / 2)) return "elevation mask outside [0, 90) degrees";
   if (!(kinematic_sigma_m > 0.0)) return "kinematic_sigma_m must be > 0";
@@ -307,15 +305,17 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
     // P H^T and H P H^T are formed from them.
     struct Row {
       int col = 0, is = -1, ir = -1, io_s = -1, io_r = -1;
-      double lambda = 0.0, kappa = 0.0;  // kappa: +-(lambda / lambda_L1)^2 of (6)
+      double lambda_s = 0.0, lambda_r = 0.0;  // of (5)
+      double kappa_s = 0.0, kappa_r = 0.0;    // +-kappa of (6), code +, phase -
       Eigen::Vector3d design;
-      // H's row times a state vector.
-      double times(const Eigen::VectorXd& x) const {
-        double h = design.dot(x.segment<3>(col));
-        if (is >= 0) h += lambda * (x(is) - x(ir));
-        if (io_s >= 0) h += kappa * (x(io_s) - x(io_r));
+      // The ambiguity and ionosphere part of H's row times a state vector, and the whole row.
+      double ambiguities_and_ionosphere(const Eigen::VectorXd& x) const {
+        double h = 0.0;
+        if (is >= 0) h += lambda_s * x(is) - lambda_r * x(ir);
+        if (io_s >= 0) h += kappa_s * x(io_s) - kappa_r * x(io_r);
         return h;
       }
+      double times(const Eigen::VectorXd& x) const { return design.dot(x.segment<3>(col)) + ambiguities_and_ionosphere(x); }
     };
     std::vector<Row> rows(static_cast<std::size_t>(m));
     Eigen::VectorXd v(m);  // innovations at the predicted state
@@ -328,7 +328,8 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
       if (d.kind == DdKind::phase) {
         r.is = ambiguity_index_.at({d.antenna, d.sat, d.signal});
         r.ir = ambiguity_index_.at({d.antenna, d.reference, d.signal});
-        r.lambda = d.wavelength_m;
+        r.lambda_s = d.wavelength_m;
+        r.lambda_r = d.reference_wavelength_m;
         ++out.phase_dd;
       } else {
         ++out.code_dd;
@@ -337,14 +338,12 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
       if (io_s != ionosphere_index_.end()) {
         r.io_s = io_s->second;
         r.io_r = ionosphere_index_.at({d.antenna, d.reference});
-        const double ratio = d.wavelength_m / kLambdaL1;
-        r.kappa = (d.kind == DdKind::code ? 1.0 : -1.0) * ratio * ratio;
+        const double sign = d.kind == DdKind::code ? 1.0 : -1.0;
+        r.kappa_s = sign * std::pow(d.wavelength_m / kLambdaL1, 2);
+        r.kappa_r = sign * std::pow(d.reference_wavelength_m / kLambdaL1, 2);
       }
       // computed_m is the range at the predicted baseline: H's baseline part adds nothing there.
-      double predicted = d.computed_m;
-      if (r.is >= 0) predicted += r.lambda * (x_(r.is) - x_(r.ir));
-      if (r.io_s >= 0) predicted += r.kappa * (x_(r.io_s) - x_(r.io_r));
-      v(i) = d.observed_m - predicted;
+      v(i) = d.observed_m - (d.computed_m + r.ambiguities_and_ionosphere(x_));
       blocks[{d.kind, d.signal}].push_back(i);
     }
     const Eigen::VectorXd x_predicted = x_;
@@ -357,22 +356,50 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
         const Row& r = rows[static_cast<std::size_t>(index[static_cast<std::size_t>(k)])];
         vb(k) = v(index[static_cast<std::size_t>(k)]) - r.times(dx);  // at the state the blocks before left
         ph.col(k) = p_.middleCols<3>(r.col) * r.design;
-        if (r.is >= 0) ph.col(k) += r.lambda * (p_.col(r.is) - p_.col(r.ir));
-        if (r.io_s >= 0) ph.col(k) += r.kappa * (p_.col(r.io_s) - p_.col(r.io_r));
+        if (r.is >= 0) ph.col(k) += r.lambda_s * p_.col(r.is) - r.lambda_r * p_.col(r.ir);
+        if (r.io_s >= 0) ph.col(k) += r.kappa_s * p_.col(r.io_s) - r.kappa_r * p_.col(r.io_r);
       }
       Eigen::MatrixXd s = dds.covariance_m2(index, index);  // H_b P H_b^T + R_b
       for (Eigen::Index k = 0; k < mb; ++k) {
         const Row& r = rows[static_cast<std::size_t>(index[static_cast<std::size_t>(k)])];
         Eigen::RowVectorXd hp = r.design.transpose() * ph.middleRows<3>(r.col);
-        if (r.is >= 0) hp += r.lambda * (ph.row(r.is) - ph.row(r.ir));
-        if (r.io_s >= 0) hp += r.kappa * (ph.row(r.io_s) - ph.row(r.io_r));
+        if (r.is >= 0) hp += r.lambda_s * ph.row(r.is) - r.lambda_r * ph.row(r.ir);
+        if (r.io_s >= 0) hp += r.kappa_s * ph.row(r.io_s) - r.kappa_r * ph.row(r.io_r);
         s.row(k) += hp;
       }
       s = (0.5 * (s + s.transpose())).eval();  // eval: the sum must not read what it overwrites
       const Eigen::LLT<Eigen::MatrixXd> sl(s);
-      const Eigen::MatrixXd k = sl.solve(ph.transpose()).transpose();  // K = P H_b^T S_b^-1
-      x_ += k * vb;
-      p_.noalias() -= k * ph.transpose();  // (I - K H_b) P
+      x_ += ph * sl.solve(vb);  // K v, K = P H_b^T S_b^-1
+      // The state columns C the block's rows touch: a block of code DDs has only its baselines'
+      // (and ionospheric) ones, fewer than its rows, and then K H_b P = P_C G P_C^T with H_b =
+      // H_C E_C and G = H_C^T S_b^-1 H_C, of rank |C| instead of m_b.
+      std::vector<Eigen::Index> columns;
+      for (const Eigen::Index i : index) {
+        const Row& r = rows[static_cast<std::size_t>(i)];
+        for (int c = 0; c < 3; ++c) columns.push_back(r.col + c);
+        for (const int c : {r.is, r.ir, r.io_s, r.io_r})
+          if (c >= 0) columns.push_back(c);
+      }
+      std::sort(columns.begin(), columns.end());
+      columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
+      const auto nc = static_cast<Eigen::Index>(columns.size());
+      if (nc < mb) {
+        Eigen::MatrixXd hc = Eigen::MatrixXd::Zero(mb, nc);
+        const auto at = [&](Eigen::Index state) {
+          return std::lower_bound(columns.begin(), columns.end(), state) - columns.begin();
+        };
+        for (Eigen::Index k = 0; k < mb; ++k) {
+          const Row& r = rows[static_cast<std::size_t>(index[static_cast<std::size_t>(k)])];
+          hc.block<1, 3>(k, at(r.col)) = r.design.transpose();
+          if (r.is >= 0) hc(k, at(r.is)) += r.lambda_s, hc(k, at(r.ir)) -= r.lambda_r;
+          if (r.io_s >= 0) hc(k, at(r.io_s)) += r.kappa_s, hc(k, at(r.io_r)) -= r.kappa_r;
+        }
+        const Eigen::MatrixXd pc = p_(Eigen::placeholders::all, columns);
+        const Eigen::MatrixXd g = hc.transpose() * sl.solve(hc);
+        p_.noalias() -= (pc * g) * pc.transpose();
+      } else {
+        p_.noalias() -= sl.solve(ph.transpose()).transpose() * ph.transpose();  // (I - K H_b) P
+      }
     }
     p_ = (0.5 * (p_ + p_.transpose())).eval();
   }
@@ -458,12 +485,14 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
             // Kalman update (Gelb Table 4.2-1) with H P H^T = Q_s and P H^T = P T_S^T.
             Eigen::MatrixXd pt_s(n, ns);
             for (Eigen::Index i = 0; i < ns; ++i) pt_s.col(i) = pt.col(subset[static_cast<std::size_t>(i)]);
+            // With Q_s + R = L L^T and W = L^-1 T_S P: x += W^T L^-1 (a_fixed - a_s), P -= W^T W.
             Eigen::MatrixXd s_hold = q_s;
             s_hold.diagonal().array() += options_.hold_variance_cycles2;
             const Eigen::LLT<Eigen::MatrixXd> sh(s_hold);
-            x_ += pt_s * sh.solve(c.candidates[0] - a_s);
-            p_ -= pt_s * sh.solve(pt_s.transpose());
-            p_ = (0.5 * (p_ + p_.transpose())).eval();
+            const Eigen::MatrixXd w = sh.matrixL().solve(pt_s.transpose());
+            x_.noalias() += w.transpose() * sh.matrixL().solve(c.candidates[0] - a_s);
+            p_.selfadjointView<Eigen::Lower>().rankUpdate(w.transpose(), -1.0);  // the lower half
+            p_.triangularView<Eigen::StrictlyUpper>() = p_.transpose().eval();
           }
           break;
         }
@@ -531,6 +560,7 @@ AntennaObservations antenna_observations(const ObsHeader& header, const ObsEpoch
     if (!options.systems[static_cast<std::size_t>(system_index(so.sat.system))]) continue;
     const auto& codes = header.codes_of(so.sat.system);
     std::optional<LightTime> lt;
+    Ephemeris eph;
     bool tried = false;
     for (int ci = 0; ci < static_cast<int>(codes.size()); ++ci) {
       const ObsCode& code = codes[static_cast<std::size_t>(ci)];
@@ -539,14 +569,17 @@ AntennaObservations antenna_observations(const ObsHeader& header, const ObsEpoch
       if (code.attribute != ' ' && !signal_selected(options, sig)) continue;
       const ObsValue* phase = e.value(so, ci);
       if (phase == nullptr || !phase->present()) continue;
-      const auto f = carrier_frequency_hz(so.sat.system, code.band);
-      if (!f) continue;
+      // GLONASS's G1 and G2 carriers follow the satellite's frequency number k, in its ephemeris.
+      std::optional<double> f = carrier_frequency_hz(so.sat.system, code.band);
+      if (!f && so.sat.system != System::glonass) continue;
       if (!tried) {
         tried = true;
-        const Ephemeris eph = store.select(so.sat, code.band, reception);
+        eph = store.select(so.sat, code.band, reception);
         if (eph) lt = solve_light_time(eph, reception, x);
       }
       if (!lt) break;
+      if (!f && eph.glonass != nullptr) f = carrier_frequency_hz(so.sat.system, code.band, eph.glonass->frequency_number);
+      if (!f) continue;
       const Eigen::Vector3d unit = (lt->position_m - x) / lt->range_m;
       const double el = std::asin(std::clamp(unit.dot(up), -1.0, 1.0));
       if (el < options.elevation_mask_rad) break;

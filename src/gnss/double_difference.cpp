@@ -109,9 +109,13 @@ DoubleDifferences form_double_differences(const std::vector<AntennaObservations>
         const auto& ar = obsa[static_cast<std::size_t>(d.index_a_r)];
         const auto& br = obs1[static_cast<std::size_t>(d.index_1_r)];
         d.wavelength_m = as.wavelength_m;
-        // (1), phase differenced in cycles first: the values are 1e8 cycles, their DD a few.
-        if (key.kind == DdKind::phase) {
+        d.reference_wavelength_m = ar.wavelength_m;
+        // (1), phase differenced in cycles first: the values are 1e8 cycles, their DD a few;
+        // on FDMA carriers each between-receiver difference in its own wavelength.
+        if (key.kind == DdKind::phase && as.wavelength_m == ar.wavelength_m) {
           d.observed_m = as.wavelength_m * ((as.phase_cycles - bs.phase_cycles) - (ar.phase_cycles - br.phase_cycles));
+        } else if (key.kind == DdKind::phase) {
+          d.observed_m = as.wavelength_m * (as.phase_cycles - bs.phase_cycles) - ar.wavelength_m * (ar.phase_cycles - br.phase_cycles);
         } else {
           d.observed_m = (as.code_m - bs.code_m) - (ar.code_m - br.code_m);
         }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "attcal/gnss/lambda.hpp"
 
@@ -27,17 +28,27 @@ void check_covariance(const Eigen::MatrixXd& q) {
                                 " against max |Q_ij| = " + std::to_string(scale) + ")");
 }
 
+// The reduction's state: the factors, and Z and Z^-T with their columns in the order `column`
+// (logical column j of Z is z.col(column[j])): a permutation swaps two indices, not two columns
+// of n elements each (the reduction makes O(n^2) permutations and few Gauss transformations).
+struct Reduction {
+  LtdlFactors factors;
+  Eigen::MatrixXd z, z_inverse_transpose;
+  std::vector<Eigen::Index> column;
+};
+
 // Integer Gauss transformation Z_ij = I - mu e_i e_j^T (i > j), mu = round(l_ij): column j of
 // L loses mu times column i (so |l_ij| <= 1/2 afterwards), Z likewise, and Z^-T gains mu times
 // column j in column i (Z_ij^-T = I + mu e_j e_i^T).
-void gauss_transformation(Decorrelation& r, Eigen::Index i, Eigen::Index j) {
+void gauss_transformation(Reduction& r, Eigen::Index i, Eigen::Index j) {
   const double l = r.factors.lower(i, j);
   if (std::abs(l) < 0.5) return;  // mu = 0, without the library call
   const double mu = std::round(l);
   const Eigen::Index n = r.z.rows();
+  const auto ci = r.column[static_cast<std::size_t>(i)], cj = r.column[static_cast<std::size_t>(j)];
   r.factors.lower.col(j).tail(n - i) -= mu * r.factors.lower.col(i).tail(n - i);
-  r.z.col(j) -= mu * r.z.col(i);
-  r.z_inverse_transpose.col(i) += mu * r.z_inverse_transpose.col(j);
+  r.z.col(cj) -= mu * r.z.col(ci);
+  r.z_inverse_transpose.col(ci) += mu * r.z_inverse_transpose.col(cj);
 }
 
 // Interchange of ambiguities j and j+1 with the new conditional variances
@@ -45,7 +56,7 @@ void gauss_transformation(Decorrelation& r, Eigen::Index i, Eigen::Index j) {
 // (l = l_{j+1,j}); rows j, j+1 of the earlier columns k < j become
 //   l'_{j,k} = -l l_{j,k} + l_{j+1,k},  l'_{j+1,k} = (d_j / delta) l_{j,k} + l' l_{j+1,k};
 // the later rows' entries of columns j and j+1 and the columns of Z and Z^-T swap.
-void permutation(Decorrelation& r, Eigen::Index j, double delta) {
+void permutation(Reduction& r, Eigen::Index j, double delta) {
   Eigen::MatrixXd& l = r.factors.lower;
   Eigen::VectorXd& d = r.factors.conditional_variances;
   const Eigen::Index n = l.rows();
@@ -61,8 +72,7 @@ void permutation(Decorrelation& r, Eigen::Index j, double delta) {
   }
   l(j + 1, j) = lambda;
   for (Eigen::Index k = j + 2; k < n; ++k) std::swap(l(k, j), l(k, j + 1));
-  r.z.col(j).swap(r.z.col(j + 1));
-  r.z_inverse_transpose.col(j).swap(r.z_inverse_transpose.col(j + 1));
+  std::swap(r.column[static_cast<std::size_t>(j)], r.column[static_cast<std::size_t>(j + 1)]);
 }
 
 }  // namespace
@@ -90,10 +100,10 @@ LtdlFactors ltdl_factorisation(const Eigen::MatrixXd& covariance_cycles2) {
 }
 
 Decorrelation decorrelate(const Eigen::MatrixXd& covariance_cycles2) {
-  Decorrelation r{Eigen::MatrixXd::Identity(covariance_cycles2.rows(), covariance_cycles2.cols()),
-                  Eigen::MatrixXd::Identity(covariance_cycles2.rows(), covariance_cycles2.cols()),
-                  ltdl_factorisation(covariance_cycles2)};
-  const Eigen::Index n = r.z.rows();
+  const Eigen::Index n = covariance_cycles2.rows();
+  Reduction r{ltdl_factorisation(covariance_cycles2), Eigen::MatrixXd::Identity(n, n), Eigen::MatrixXd::Identity(n, n),
+              std::vector<Eigen::Index>(static_cast<std::size_t>(n))};
+  for (Eigen::Index j = 0; j < n; ++j) r.column[static_cast<std::size_t>(j)] = j;
   // de Jonge & Tiberius's reduction: from the second-last column upwards, size-reduce column j
   // (columns above the last permutation are reduced already), then permute j, j+1 if that
   // lowers d_{j+1}, and restart from the bottom after every permutation.
@@ -111,7 +121,12 @@ Decorrelation decorrelate(const Eigen::MatrixXd& covariance_cycles2) {
       --j;
     }
   }
-  return r;
+  Decorrelation out{Eigen::MatrixXd(n, n), Eigen::MatrixXd(n, n), std::move(r.factors)};
+  for (Eigen::Index k = 0; k < n; ++k) {
+    out.z.col(k) = r.z.col(r.column[static_cast<std::size_t>(k)]);
+    out.z_inverse_transpose.col(k) = r.z_inverse_transpose.col(r.column[static_cast<std::size_t>(k)]);
+  }
+  return out;
 }
 
 }  // namespace attcal::gnss

@@ -253,14 +253,9 @@ void read_gnss(const TableReader& t, Survey& s) {
   if (const auto systems = t.string("systems")) {
     if (systems->empty()) throw InputError(s.path, t.line_of("systems"), "[gnss].systems names no system");
     for (const char c : *systems) {
-      if (c == 'R') {
+      if (std::string_view("GRECJI").find(c) == std::string_view::npos) {
         throw InputError(s.path, t.line_of("systems"),
-                         "[gnss].systems: 'R': GLONASS is not supported (FDMA double differences need its "
-                         "inter-frequency biases)");
-      }
-      if (std::string_view("GECJI").find(c) == std::string_view::npos) {
-        throw InputError(s.path, t.line_of("systems"),
-                         "[gnss].systems: '" + std::string(1, c) + "' is not one of G E C J I");
+                         "[gnss].systems: '" + std::string(1, c) + "' is not one of G R E C J I");
       }
     }
     g.systems = *systems;
@@ -268,7 +263,7 @@ void read_gnss(const TableReader& t, Survey& s) {
   g.signals = read_strings(t, "signals", "signal codes such as \"G1C\"");
   for (const std::string& code : g.signals) {
     // A RINEX 3 signal with its system: letter, band digit, tracking attribute ("G1C", "E5Q").
-    const bool shape = code.size() == 3 && std::string_view("GECJI").find(code[0]) != std::string_view::npos &&
+    const bool shape = code.size() == 3 && std::string_view("GRECJI").find(code[0]) != std::string_view::npos &&
                        code[1] >= '1' && code[1] <= '9' && std::isalpha(static_cast<unsigned char>(code[2]));
     if (!shape) {
       throw InputError(s.path, t.line_of("signals"),

@@ -121,9 +121,10 @@ std::vector<SurveySection> make_schema() {
                 rinex({"navigation", V::paths, false, "", "`rinex`: the broadcast navigation files (RINEX 3 mixed, "
                        "or 2 GPS), required", std::nullopt, {}}),
                 rinex(number("elevation_mask_deg", closed(0.0, 89.9), "15", "`rinex`: elevation mask, degrees")),
-                rinex({"systems", V::string, false, "\"GECJ\"",
-                       "`rinex`: satellite systems by RINEX letter, of `G` GPS, `E` Galileo, `C` BeiDou, `J` QZSS, `I` "
-                       "NavIC (GLONASS is not supported)", std::nullopt, {}}),
+                rinex({"systems", V::string, false, "\"GRECJ\"",
+                       "`rinex`: satellite systems by RINEX letter, of `G` GPS, `R` GLONASS, `E` Galileo, `C` BeiDou, "
+                       "`J` QZSS, `I` NavIC (GLONASS with receivers of one make and model: `docs/gnss.md`)",
+                       std::nullopt, {}}),
                 rinex({"signals", V::strings, false, "", "`rinex`: the signals used, RINEX codes with the system "
                        "letter (`[\"G1C\", \"E1C\"]`); default every signal with code and phase", std::nullopt, {}}),
                 rinex(word("motion", {"kinematic", "static"}, "\"kinematic\"",

@@ -40,7 +40,7 @@ gnss::BaselineOutputInfo baseline_output_info(const io::Survey& survey) {
   }
   info.inputs.insert(info.inputs.end(), survey.gnss.navigation.begin(), survey.gnss.navigation.end());
   info.elevation_mask_deg = survey.gnss.elevation_mask_deg;
-  info.systems = gnss::parse_system_letters(survey.gnss.systems, /*glonass=*/false).names;
+  info.systems = gnss::parse_system_letters(survey.gnss.systems).names;
   info.kinematic = survey.gnss.kinematic;
   info.ambiguity_mode = baseline_options(survey).ambiguity_mode;
   return info;

@@ -12,7 +12,7 @@ gnss::BaselineFilterOptions baseline_options(const io::Survey& survey) {
   const io::GnssSection& g = survey.gnss;
   gnss::BaselineFilterOptions o;
   o.elevation_mask_rad = deg_to_rad(g.elevation_mask_deg);
-  o.systems = gnss::parse_system_letters(g.systems, /*glonass=*/false).systems;  // checked by the survey reader
+  o.systems = gnss::parse_system_letters(g.systems).systems;  // checked by the survey reader
   o.signals = g.signals;
   o.kinematic = g.kinematic;
   o.ratio_threshold = g.ratio_threshold;

@@ -99,10 +99,11 @@ attcal_cli_test(rinex_run 0 "## GNSS baselines.*A1-A4 \\| 9[0-9][0-9] \\| (8[0-9
 attcal_cli_test(rinex_baselines 0 "antenna-1 epochs processed.*rigid-body test"
                 baselines sim-rinex/survey.toml --out sim-rinex/baselines)
 set_tests_properties(cli.rinex_run cli.rinex_baselines PROPERTIES FIXTURES_REQUIRED sim_rinex)
-attcal_cli_test(baselines_bad_systems 2 "--systems: 'X' is not one of G E C J I"
+attcal_cli_test(baselines_bad_systems 2 "--systems: 'X' is not one of G R E C J I"
                 baselines ${mosaic}/base.obs ${mosaic}/rover.obs --nav ${mosaic}/base.nav --systems GX --out baselines-x)
-attcal_cli_test(baselines_glonass 2 "--systems: 'R': GLONASS is not supported"
-                baselines ${mosaic}/base.obs ${mosaic}/rover.obs --nav ${mosaic}/base.nav --systems GR --out baselines-x)
+# GLONASS's FDMA carriers (two mosaic-X5 receivers: equal inter-frequency biases), with GPS.
+attcal_cli_test(baselines_glonass 0 "301 antenna-1 epochs processed: 301 fixed, 0 float"
+                baselines ${mosaic}/base.obs ${mosaic}/rover.obs --nav ${mosaic}/base.nav --systems GR --out baselines-gr)
 
 # Version from one place; manual pages from the same definitions as --help.
 attcal_cli_test(version 0 "^attcal [0-9]+\\.[0-9]+\\.[0-9]+" --version)

@@ -4,7 +4,8 @@
 // with receiver clocks, integer ambiguities and a fractional phase bias per receiver. With no
 // noise every epoch must fix and give the true baselines (to the linearisation's 1e-7 m), and an
 // injected cycle slip must be found by the test that can see it (LLI, geometry-free, Doppler)
-// with the baselines still exact after it.
+// with the baselines still exact after it. The same with GLONASS's FDMA carriers: every
+// satellite on its own frequency channel k (G1 1602 + 0.5625 k MHz, G2 1246 + 0.4375 k MHz).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +15,7 @@
 #include "attcal/geodesy/geodetic.hpp"
 #include "attcal/gnss/baseline_filter.hpp"
 #include "attcal/gnss/constants.hpp"
+#include "attcal/gnss/signals.hpp"
 
 namespace attcal::gnss {
 namespace {
@@ -46,7 +48,7 @@ struct Slip {
 
 // One epoch's observations, geometry at x1 + predicted baselines.
 std::vector<AntennaObservations> epoch(const Scene& s, int k, const std::vector<Eigen::Vector3d>& predicted,
-                                       bool dual, bool doppler, const Slip& slip) {
+                                       bool dual, bool doppler, const Slip& slip, bool glonass) {
   std::vector<AntennaObservations> out(4);
   const Eigen::Vector3d up = s.x1.normalized();
   for (int a = 0; a < 4; ++a) {
@@ -56,10 +58,12 @@ std::vector<AntennaObservations> epoch(const Scene& s, int k, const std::vector<
     for (int i = 0; i < 8; ++i) {
       const Eigen::Vector3d& sat = s.sats[static_cast<std::size_t>(i)];
       for (int f = 0; f < (dual ? 2 : 1); ++f) {
-        const double lambda = f == 0 ? kL1 : kL2;
+        const int channel = i - 4;  // GLONASS k, -4..3
+        const double lambda = glonass ? constants::kSpeedOfLight / *carrier_frequency_hz(System::glonass, f == 0 ? '1' : '2', channel)
+                                      : f == 0 ? kL1 : kL2;
         UndifferencedObservation o;
-        o.sat = {System::gps, i + 1};
-        o.signal = {System::gps, f == 0 ? '1' : '2', f == 0 ? 'C' : 'W'};
+        o.sat = {glonass ? System::glonass : System::gps, i + 1};
+        o.signal = {o.sat.system, f == 0 ? '1' : '2', f == 0 ? 'C' : (glonass ? 'C' : 'W')};
         o.wavelength_m = lambda;
         const double rho = (sat - truth).norm();
         o.code_m = rho + clock_m;
@@ -88,7 +92,7 @@ struct Result {
   double cross_covariance = 0.0;
 };
 
-Result run(bool dual, bool doppler, const Slip& slip, bool kinematic = true) {
+Result run(bool dual, bool doppler, const Slip& slip, bool kinematic = true, bool glonass = false) {
   const Scene s;
   BaselineFilterOptions o;
   o.kinematic = kinematic;
@@ -102,7 +106,7 @@ Result run(bool dual, bool doppler, const Slip& slip, bool kinematic = true) {
     std::vector<Eigen::Vector3d> predicted = initial;
     for (int a = 1; a < 4; ++a)
       if (auto p = filter.predicted_baseline(a)) predicted[static_cast<std::size_t>(a - 1)] = *p;
-    const BaselineEpoch e = filter.update(t, epoch(s, k, predicted, dual, doppler, slip), initial);
+    const BaselineEpoch e = filter.update(t, epoch(s, k, predicted, dual, doppler, slip, glonass), initial);
     ++r.epochs;
     if (!e.fixed) continue;
     ++r.fixed;
@@ -127,6 +131,22 @@ TEST(BaselineFilter, ExactObservationsFixEveryEpochOfThreeBaselines) {
     // The shared antenna 1 correlates the baselines.
     EXPECT_GT(r.cross_covariance, 0.0);
   }
+}
+
+// (5) with a wavelength per satellite: DD ambiguities N_s - N_r integer, lambda_s N_s - lambda_r N_r
+// in the phase DD, the receivers' phase biases (cycles, common to the satellites) left in both
+// SD ambiguities; and a slip on one channel found by the geometry-free test.
+TEST(BaselineFilter, GlonassFdmaCarriersFixEveryEpoch) {
+  for (const bool kinematic : {true, false}) {
+    const Result r = run(true, true, {}, kinematic, /*glonass=*/true);
+    EXPECT_EQ(r.fixed, r.epochs);
+    EXPECT_LT(r.worst_error_m, kExact);
+    EXPECT_EQ(r.slips.lli + r.slips.geometry_free + r.slips.doppler + r.slips.outage, 0u);
+  }
+  const Result slipped = run(true, false, {2, 5, 4, false}, true, /*glonass=*/true);
+  EXPECT_EQ(slipped.slips.geometry_free, 1u);
+  EXPECT_EQ(slipped.fixed, slipped.epochs);
+  EXPECT_LT(slipped.worst_error_m, kExact);
 }
 
 TEST(BaselineFilter, LossOfLockResetsTheAmbiguity) {

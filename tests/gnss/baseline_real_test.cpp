@@ -182,7 +182,7 @@ void fixed_run_checks(const BaselineFilterOptions& o, const std::string& rtk_fil
 
 TEST(BaselineReal, KinematicAllSystemsFixed) {
   // Issue 9: >= 99 % of the epochs fixed.
-  fixed_run_checks(BaselineFilterOptions{}, "mat_kin_cont.pos", "GPS+GAL+BDS+QZS all signals", 0.99, true);
+  fixed_run_checks(BaselineFilterOptions{}, "mat_kin_cont.pos", "GPS+GLO+GAL+BDS+QZS all signals", 0.99, true);
 }
 
 TEST(BaselineReal, KinematicGpsL1OnlyFixed) {

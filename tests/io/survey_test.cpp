@@ -163,8 +163,8 @@ TEST(Survey, RawObservationErrorsNameTheLine) {
   expect_error(stray, "s.toml:23: [gnss].elevation_mask_deg is for format = \"rinex\" (raw observations) only");
   expect_error(with("navigation = [\"nav/brdc.nav\", \"/abs/glo.nav\"]\n", ""),
                "s.toml:21: [gnss] format = \"rinex\" needs navigation");
-  expect_error(with("systems = \"GE\"", "systems = \"GR\""), "s.toml:24: [gnss].systems: 'R': GLONASS is not supported");
-  expect_error(with("systems = \"GE\"", "systems = \"GX\""), "s.toml:24: [gnss].systems: 'X' is not one of G E C J I");
+  expect_error(with("systems = \"GE\"", "systems = \"GS\""), "s.toml:24: [gnss].systems: 'S' is not one of G R E C J I");
+  expect_error(with("systems = \"GE\"", "systems = \"GX\""), "s.toml:24: [gnss].systems: 'X' is not one of G R E C J I");
   expect_error(with("\"E1C\"]", "\"L1C\"]"), "s.toml:25: [gnss].signals: \"L1C\" is not a signal code");
   expect_error(with("\"E1C\"]", "1]"), "s.toml:25: [gnss].signals must be signal codes");
   expect_error(with("\"continuous\"", "\"hold\""),

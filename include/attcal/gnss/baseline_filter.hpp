@@ -8,16 +8,21 @@
 /// signal, the between-receiver single-difference ambiguity N_a^s (cycles); on baselines of a
 /// kilometre and more also ionospheric delays (6). A phase DD of
 /// (1) in double_difference.hpp is modelled as
-///   DD_a^s = DD rho(b_a) + lambda (N_a^s - N_a^r) + e                                   (5)
-/// and a code DD as DD rho(b_a) + e, linearised at the predicted baseline with (2). Single-
+///   DD_a^s = DD rho(b_a) + lambda_s N_a^s - lambda_r N_a^r + e                           (5)
+/// (lambda_s = lambda_r but on GLONASS's FDMA carriers, where each satellite has its own) and a
+/// code DD as DD rho(b_a) + e, linearised at the predicted baseline with (2). Single-
 /// difference ambiguities make a change of reference satellite free of state changes (the DD
-/// ambiguities are their differences); the part common to one signal's SD ambiguities (the
-/// receivers' phase biases) is not observable and stays at its initial value.
+/// ambiguities are their differences, integers: the receivers' phase biases, in cycles, are
+/// common to one signal's SD ambiguities); that common part is not observable with one
+/// wavelength and stays at its initial value, and on FDMA carriers is seen only through
+/// (lambda_s - lambda_r), under a millimetre a cycle. GLONASS DD ambiguities are integers when
+/// the two receivers' inter-frequency phase biases are equal (receivers of one make and model,
+/// RTKLIB's gloarmode "on"); unequal ones are not modelled.
 ///
 /// Ionosphere (baselines of at least atmosphere_min_length_m): per antenna a and satellite s, the
 /// between-receiver slant ionospheric delay of L1, I_a^s (m), is a state; a DD on a carrier of
-/// wavelength lambda gets
-///   code: + (lambda / lambda_L1)^2 (I_a^s - I_a^r),  phase: - (lambda / lambda_L1)^2 (I_a^s - I_a^r)   (6)
+/// wavelength lambda_s (lambda_r at the reference) gets, with kappa_s = (lambda_s / lambda_L1)^2,
+///   code: + (kappa_s I_a^s - kappa_r I_a^r),  phase: - (kappa_s I_a^s - kappa_r I_a^r)         (6)
 /// (first-order, 40.3 TEC / f^2 [IS-GPS-200 20.3.3.3.3.2], opposite on code and phase: the
 /// ionosphere-weighted model of Schaffrin & Bock 1988, Odijk 2002). A new state starts at 0
 /// with variance (ionosphere_sigma_m_per_km x length_km)^2 and walks with that variance per
@@ -105,9 +110,9 @@ struct BaselineFilterOptions {
   DdWeighting weighting;
   /// Each antenna's line of sight above antenna 1's local level (its SPP position), [0, pi/2).
   double elevation_mask_rad = deg_to_rad(15.0);
-  /// Systems used (system_index()). GLONASS FDMA is not supported (its DD ambiguities are not
-  /// integers without the inter-frequency biases), nor SBAS; validate() rejects them.
-  std::array<bool, kSystemCount> systems{true, false, true, true, true, false, false};
+  /// Systems used (system_index()); SBAS is not supported (validate() rejects it). GLONASS
+  /// needs receivers with equal inter-frequency phase biases, (5).
+  std::array<bool, kSystemCount> systems{true, true, true, true, true, false, false};
   /// Signals used, as to_string(SignalId) ("G1C", "E5Q"); empty: every signal with both code and
   /// phase in the files.
   std::vector<std::string> signals;

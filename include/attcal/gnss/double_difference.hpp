@@ -95,7 +95,11 @@ struct DoubleDifference {
   SignalId signal;
   DdKind kind = DdKind::phase;
   SatelliteId sat, reference;
-  double wavelength_m = 0.0;  ///< of the signal, m
+  double wavelength_m = 0.0;  ///< of the signal of satellite s, m
+  /// Of the reference's signal, m: wavelength_m but on GLONASS's FDMA signals (R1, R2), whose
+  /// carrier differs by satellite; a phase DD is then (1) of the between-receiver differences in
+  /// metres, lambda_s (phi_a^s - phi_1^s) - lambda_r (phi_a^r - phi_1^r).
+  double reference_wavelength_m = 0.0;
   double observed_m = 0.0;    ///< (1) of the observations, m (phase: wavelength x cycles)
   double computed_m = 0.0;    ///< (1) of the ranges, m
   Eigen::Vector3d design = Eigen::Vector3d::Zero();  ///< (2), d DD / d b_a, unitless (ECEF)

@@ -17,20 +17,14 @@ struct SystemChoice {
   std::string names;                               ///< "GPS Galileo ...", for the outputs' headers
 };
 
-/// The systems of `letters`. A letter that is no system, SBAS, or one a verb does not take throws
-/// InputError: "--systems: 'X' is not one of <accepted>", or for GLONASS where `glonass` is false
-/// the reason it is refused.
-inline SystemChoice parse_system_letters(const std::string& letters, bool glonass) {
-  const std::string accepted = glonass ? "G R E C J I" : "G E C J I";
+/// The systems of `letters`. A letter that is no system, or SBAS, throws InputError:
+/// "--systems: 'X' is not one of G R E C J I".
+inline SystemChoice parse_system_letters(const std::string& letters) {
   SystemChoice choice;
   for (char c : letters) {
     System s;
     if (!system_from_letter(c, s) || s == System::sbas) {
-      throw InputError("--systems: '" + std::string(1, c) + "' is not one of " + accepted);
-    }
-    if (s == System::glonass && !glonass) {
-      throw InputError("--systems: 'R': GLONASS is not supported (FDMA double differences need its "
-                       "inter-frequency biases)");
+      throw InputError("--systems: '" + std::string(1, c) + "' is not one of G R E C J I");
     }
     choice.systems[static_cast<std::size_t>(system_index(s))] = true;
     choice.names += (choice.names.empty() ? "" : " ") + std::string(system_name(s));

@@ -53,7 +53,7 @@ struct GnssSection {
   // format = rinex only: the carrier-phase baselines (gnss/baseline_filter.hpp).
   std::vector<std::string> navigation;  ///< resolved paths of the broadcast navigation files
   double elevation_mask_deg = 15.0;     ///< [0, 90), degrees
-  std::string systems = "GECJ";         ///< RINEX system letters, of G E C J I
+  std::string systems = "GRECJ";        ///< RINEX system letters, of G R E C J I
   std::vector<std::string> signals;     ///< RINEX signal codes with the system letter ("G1C"); empty: all
   bool kinematic = true;                ///< the antennas move (false: a static pair at the dock)
   double ratio_threshold = 3.0;         ///< LAMBDA's ratio test, [1, 1000]
