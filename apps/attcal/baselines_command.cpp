@@ -34,6 +34,7 @@ Runner add_baselines_command(CLI::App& app) {
     std::vector<std::string> nav;
     std::string out;
     bool static_mode = false;
+    double static_start_s = 0.0;
     std::string ambiguity_mode = "fix-and-hold";
     double elevation_mask_deg = 15.0;
     std::string systems = "GRECJ";
@@ -58,6 +59,11 @@ Runner add_baselines_command(CLI::App& app) {
   std::vector<CLI::Option*> settings;
   settings.push_back(sub->add_flag("--static", o->static_mode,
                                    "The antennas do not move: baselines constant over the run (default kinematic)"));
+  settings.push_back(sub->add_option("--static-start", o->static_start_s,
+                                     "Kinematic after a static start: seconds from the first epoch during which the "
+                                     "antennas stand still (default 0)")
+                         ->check(CLI::Range(0.0, 86400.0))
+                         ->excludes("--static"));
   settings.push_back(sub->add_option("--ambiguity-mode", o->ambiguity_mode,
                                      "fix-and-hold (default: accepted integers fed back to the float filter) or "
                                      "continuous (not fed back), as RTKLIB's pos2-armode")
@@ -99,6 +105,7 @@ Runner add_baselines_command(CLI::App& app) {
       if (nav->count() == 0) throw InputError("--nav is required with observation files");
       if (o->out.empty()) throw InputError("--out is required with observation files");
       options.kinematic = !o->static_mode;
+      options.static_start_s = o->static_start_s;
       options.ambiguity_mode = o->ambiguity_mode == "continuous" ? AmbiguityMode::continuous : AmbiguityMode::fix_and_hold;
       options.elevation_mask_rad = deg_to_rad(o->elevation_mask_deg);
       options.signals = o->signals;
@@ -110,6 +117,7 @@ Runner add_baselines_command(CLI::App& app) {
       info.elevation_mask_deg = o->elevation_mask_deg;
       info.systems = systems.names;
       info.kinematic = options.kinematic;
+      info.static_start_s = options.static_start_s;
       info.ambiguity_mode = options.ambiguity_mode;
     }
     const BaselineRun run = process_baselines(o->obs, o->nav, options);

@@ -38,6 +38,7 @@ std::string BaselineFilterOptions::validate() const {
   if (systems[static_cast<std::size_t>(system_index(System::sbas))]) return "SBAS is not supported";
   if (!(elevation_mask_rad >= 0.0 && elevation_mask_rad < kPi / 2)) return "elevation mask outside [0, 90) degrees";
   if (!(kinematic_sigma_m > 0.0)) return "kinematic_sigma_m must be > 0";
+  if (!(static_start_s >= 0.0)) return "static_start_s must be >= 0";
   if (!(ratio_threshold >= 1.0)) return "ratio_threshold must be >= 1";
   if (!(hold_variance_cycles2 > 0.0)) return "hold_variance_cycles2 must be > 0";
   if (!(gf_slip_threshold_m > 0.0) || !(doppler_slip_threshold_cycles > 0.0)) return "slip thresholds must be > 0";
@@ -185,7 +186,8 @@ BaselineEpoch BaselineFilter::update(const Time& t, const std::vector<AntennaObs
     for (int a = 1; a < antennas_; ++a) x_.segment<3>(3 * (a - 1)) = initial_baselines_ecef_m[static_cast<std::size_t>(a - 1)];
     p_ = Eigen::MatrixXd::Identity(nb, nb) * options_.kinematic_sigma_m * options_.kinematic_sigma_m;
     started_ = true;
-  } else if (options_.kinematic) {
+    start_ = t;
+  } else if (options_.kinematic && !(seconds_between(t, start_) < options_.static_start_s)) {
     p_.topRows(nb).setZero();
     p_.leftCols(nb).setZero();
     p_.topLeftCorner(nb, nb) = Eigen::MatrixXd::Identity(nb, nb) * options_.kinematic_sigma_m * options_.kinematic_sigma_m;

@@ -272,6 +272,11 @@ void read_gnss(const TableReader& t, Survey& s) {
     }
   }
   g.kinematic = t.choice("motion", true, {{"kinematic", true}, {"static", false}});
+  g.static_start_s = t.checked("static_start_s", g.static_start_s);
+  if (!g.kinematic && t.has("static_start_s")) {
+    throw InputError(s.path, t.line_of("static_start_s"),
+                     "[gnss].static_start_s is for motion = \"kinematic\" (a static run is static throughout)");
+  }
   g.ratio_threshold = t.checked("ratio_threshold", g.ratio_threshold);
   g.hold_ambiguities = t.choice("ambiguity_mode", true, {{"fix-and-hold", true}, {"continuous", false}});
   g.rigid_body = t.boolean("rigid_body").value_or(g.rigid_body);

@@ -130,6 +130,9 @@ std::vector<SurveySection> make_schema() {
                 rinex(word("motion", {"kinematic", "static"}, "\"kinematic\"",
                            "`rinex`: `kinematic` (the vessel moves) or `static` (the antennas stand still, e.g. at "
                            "the dock)")),
+                rinex(number("static_start_s", closed(0.0, 86400.0), "0",
+                             "`rinex`, kinematic: seconds from the first epoch during which the antennas stand still "
+                             "(a static start at the dock, the paper's 20 minutes), static baselines then")),
                 rinex(number("ratio_threshold", closed(1.0, 1000.0), "3", "`rinex`: LAMBDA's ratio test of the integers")),
                 rinex(word("ambiguity_mode", {"fix-and-hold", "continuous"}, "\"fix-and-hold\"",
                            "`rinex`: `fix-and-hold` (accepted integers are fed back to the float filter) or "

@@ -184,7 +184,12 @@ std::string trial_section(const HtmlReportInput& in) {
     row("GNSS baselines",
         fmt::format("{}: carrier-phase baselines from antenna 1 in one filter ({}, elevation mask {:g}&deg;, systems {}), "
                     "LAMBDA ratio {:g}{}, {}, their joint covariance; minimum quality {}",
-                    gnss_format(sv.gnss.format), sv.gnss.kinematic ? "kinematic" : "static", sv.gnss.elevation_mask_deg,
+                    gnss_format(sv.gnss.format),
+                    !sv.gnss.kinematic               ? std::string("static")
+                    : sv.gnss.static_start_s > 0.0 ? fmt::format("static for the first {:g} s, then kinematic",
+                                                                 sv.gnss.static_start_s)
+                                                     : std::string("kinematic"),
+                    sv.gnss.elevation_mask_deg,
                     escape(sv.gnss.systems), sv.gnss.ratio_threshold,
                     sv.gnss.rigid_body ? " and the rigid-body test" : "",
                     sv.gnss.hold_ambiguities ? "fix-and-hold" : "continuous", to_string(sv.gnss.min_quality)));

@@ -42,6 +42,7 @@ gnss::BaselineOutputInfo baseline_output_info(const io::Survey& survey) {
   info.elevation_mask_deg = survey.gnss.elevation_mask_deg;
   info.systems = gnss::parse_system_letters(survey.gnss.systems).names;
   info.kinematic = survey.gnss.kinematic;
+  info.static_start_s = survey.gnss.static_start_s;
   info.ambiguity_mode = baseline_options(survey).ambiguity_mode;
   return info;
 }
@@ -74,7 +75,10 @@ std::string baselines_markdown(const gnss::BaselineRun& run, const gnss::Baselin
   const auto share = [](std::size_t part, std::size_t whole) { return whole == 0 ? 0.0 : 100.0 * static_cast<double>(part) / static_cast<double>(whole); };
   std::string md = "## GNSS baselines\n\n";
   md += fmt::format("Carrier-phase baselines from antenna {} ({}, {}, {}, elevation mask {:g} deg): {} epochs, {} fixed ({:.1f} %).\n\n",
-                    info.names[0], info.kinematic ? "kinematic" : "static",
+                    info.names[0],
+                    !info.kinematic                ? std::string("static")
+                    : info.static_start_s > 0.0 ? fmt::format("static for the first {:g} s, then kinematic", info.static_start_s)
+                                                   : std::string("kinematic"),
                     info.ambiguity_mode == gnss::AmbiguityMode::fix_and_hold ? "fix-and-hold" : "continuous", info.systems,
                     info.elevation_mask_deg,
                     run.epochs.size(), t.fixed, share(t.fixed, run.epochs.size()));

@@ -15,6 +15,7 @@ gnss::BaselineFilterOptions baseline_options(const io::Survey& survey) {
   o.systems = gnss::parse_system_letters(g.systems).systems;  // checked by the survey reader
   o.signals = g.signals;
   o.kinematic = g.kinematic;
+  o.static_start_s = g.static_start_s;
   o.ratio_threshold = g.ratio_threshold;
   o.ambiguity_mode = g.hold_ambiguities ? gnss::AmbiguityMode::fix_and_hold : gnss::AmbiguityMode::continuous;
   if (g.rigid_body) {

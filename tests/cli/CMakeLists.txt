@@ -101,6 +101,11 @@ attcal_cli_test(rinex_baselines 0 "antenna-1 epochs processed.*rigid-body test"
 set_tests_properties(cli.rinex_run cli.rinex_baselines PROPERTIES FIXTURES_REQUIRED sim_rinex)
 attcal_cli_test(baselines_bad_systems 2 "--systems: 'X' is not one of G R E C J I"
                 baselines ${mosaic}/base.obs ${mosaic}/rover.obs --nav ${mosaic}/base.nav --systems GX --out baselines-x)
+# A static start at the dock, then kinematic; --static excludes it.
+attcal_cli_test(baselines_static_start 0 "301 antenna-1 epochs processed: 301 fixed, 0 float"
+                baselines ${mosaic}/base.obs ${mosaic}/rover.obs --nav ${mosaic}/base.nav --static-start 150 --out baselines-ss)
+attcal_cli_test(baselines_static_start_static 2 "--static excludes --static-start"
+                baselines ${mosaic}/base.obs ${mosaic}/rover.obs --nav ${mosaic}/base.nav --static-start 150 --static --out baselines-ss2)
 # GLONASS's FDMA carriers (two mosaic-X5 receivers: equal inter-frequency biases), with GPS.
 attcal_cli_test(baselines_glonass 0 "301 antenna-1 epochs processed: 301 fixed, 0 float"
                 baselines ${mosaic}/base.obs ${mosaic}/rover.obs --nav ${mosaic}/base.nav --systems GR --out baselines-gr)

@@ -194,6 +194,42 @@ TEST(BaselineReal, KinematicGpsL1OnlyFixed) {
   fixed_run_checks(o, "mat_kin_L1GPS.pos", "GPS L1 C/A only", 1.0, false);
 }
 
+// The paper's procedure: the antennas stand still at the dock, then the vessel sails. With a
+// static start of 150 s the filter is the static one until then (the same arithmetic: the same
+// epochs, bit for bit), and kinematic from the 151st epoch on, its baselines free again (the
+// float covariance back at the kinematic level) but its integers held: every epoch fixed,
+// both parts' means within the 1 mm of the truth, the moving part's scatter RTKLIB's
+// kinematic one at most (0.495 mm, mat_kin_cont.pos).
+TEST(BaselineReal, StaticStartThenKinematic) {
+  BaselineFilterOptions o;
+  o.static_start_s = 150.0;
+  const BaselineRun r = run(o);
+  expect_accounting(r);
+  BaselineFilterOptions still;
+  still.kinematic = false;
+  const BaselineRun s = run(still);
+  std::vector<double> at_dock, sailing;
+  for (std::size_t k = 0; k < r.epochs.size(); ++k) {
+    const BaselineEpoch& e = r.epochs[k];
+    ASSERT_TRUE(e.fixed) << "epoch " << k;
+    if (k < 150) {
+      EXPECT_EQ(e.fixed_ecef_m[0], s.epochs[k].fixed_ecef_m[0]) << "epoch " << k;
+      at_dock.push_back(e.fixed_ecef_m[0].norm());
+    } else {
+      sailing.push_back(e.fixed_ecef_m[0].norm());
+    }
+  }
+  const double before = r.epochs[149].float_covariance_m2.trace(), after = r.epochs[150].float_covariance_m2.trace();
+  const Stats d = stats(at_dock), v = stats(sailing);
+  std::printf("static start: %zu epochs static, length %.5f m sd %.2f mm; %zu kinematic, %.5f m sd %.2f mm; float "
+              "variance trace %.3g m^2 before the switch, %.3g after\n",
+              d.n, d.mean, 1e3 * d.sd, v.n, v.mean, 1e3 * v.sd, before, after);
+  EXPECT_GT(after, 10.0 * before);
+  EXPECT_NEAR(d.mean, truth().norm(), 1e-3);
+  EXPECT_NEAR(v.mean, truth().norm(), 1e-3);
+  EXPECT_LE(v.sd, 0.495e-3);
+}
+
 TEST(BaselineReal, ThreeAntennasInOneEstimator) {
   // The rover's file as antennas 2 and 3: one joint filter for both baselines, which must come
   // out the same (the same observations, the same model) and fixed as with one baseline.

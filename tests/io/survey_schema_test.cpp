@@ -150,7 +150,7 @@ TEST(SurveySchema, DocumentedDefaultsAreTheParsersDefaults) {
   EXPECT_TRUE(without_lines(with) == without_lines(bare)) << survey_text(defaults);
   const Survey with_reference = parse_survey(survey_text(reference_defaults), "s.toml");
   EXPECT_TRUE(without_lines(with_reference) == without_lines(bare_reference)) << survey_text(reference_defaults);
-  EXPECT_EQ(rinex_defaults["gnss"].size(), 6u);
+  EXPECT_EQ(rinex_defaults["gnss"].size(), 7u);
   const Survey with_rinex = parse_survey(survey_text(rinex_defaults), "s.toml");
   EXPECT_TRUE(without_lines(with_rinex) == without_lines(bare_rinex)) << survey_text(rinex_defaults);
 

@@ -144,6 +144,17 @@ TEST(Survey, RawObservations) {
   EXPECT_EQ(s.gnss.line, 21u);
 }
 
+// A static start at the dock, then kinematic.
+TEST(Survey, RawObservationsStaticStart) {
+  std::string t = rinex_survey();
+  const std::string motion = "motion = \"static\"";
+  t.replace(t.find(motion), motion.size(), "motion = \"kinematic\"\nstatic_start_s = 1200");
+  const Survey s = parse_survey(t, "dir/s.toml");
+  EXPECT_TRUE(s.gnss.kinematic);
+  EXPECT_EQ(s.gnss.static_start_s, 1200.0);
+  EXPECT_EQ(parse_survey(rinex_survey(), "dir/s.toml").gnss.static_start_s, 0.0);
+}
+
 TEST(Survey, RawObservationErrorsNameTheLine) {
   auto with = [](const std::string& from, const std::string& to) {
     std::string t = rinex_survey();
@@ -167,6 +178,8 @@ TEST(Survey, RawObservationErrorsNameTheLine) {
   expect_error(with("systems = \"GE\"", "systems = \"GX\""), "s.toml:24: [gnss].systems: 'X' is not one of G R E C J I");
   expect_error(with("\"E1C\"]", "\"L1C\"]"), "s.toml:25: [gnss].signals: \"L1C\" is not a signal code");
   expect_error(with("\"E1C\"]", "1]"), "s.toml:25: [gnss].signals must be signal codes");
+  expect_error(with("motion = \"static\"", "motion = \"static\"\nstatic_start_s = 60"),
+               "s.toml:27: [gnss].static_start_s is for motion = \"kinematic\" (a static run is static throughout)");
   expect_error(with("\"continuous\"", "\"hold\""),
                "s.toml:29: [gnss].ambiguity_mode = \"hold\" is not one of: fix-and-hold, continuous");
 }

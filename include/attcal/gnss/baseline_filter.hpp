@@ -31,7 +31,8 @@
 ///
 /// Prediction: ambiguities are constant. Baselines: static, constant; kinematic, re-initialised
 /// every epoch at the previous estimate with variance kinematic_sigma_m^2 per axis and no
-/// correlation with the ambiguities (no knowledge of the motion). A new ambiguity starts at
+/// correlation with the ambiguities (no knowledge of the motion); kinematic after a static
+/// start, constant for the first static_start_s seconds and re-initialised from then on. A new ambiguity starts at
 /// (SD phase - SD code / lambda) with the non-informative variance
 /// ambiguity_prior_sigma_cycles^2; a phase without its code on the same signal is not used.
 /// RINEX 2 phases "L1", "L2" (no tracking attribute) pair with C1, else P1, and with P2, else
@@ -117,6 +118,10 @@ struct BaselineFilterOptions {
   /// phase in the files.
   std::vector<std::string> signals;
   bool kinematic = true;           ///< baselines re-initialised every epoch (else static)
+  /// With kinematic: the antennas stand still for this long from the first epoch, s (>= 0): the
+  /// baselines are static until then and kinematic after (the paper's 20 minutes at the dock,
+  /// whose fixed integers, held, carry into the voyage).
+  double static_start_s = 0.0;
   double kinematic_sigma_m = 30.0; ///< per axis, m (> 0)
   double ratio_threshold = 3.0;    ///< of the second-best to the best squared norm (>= 1)
   AmbiguityMode ambiguity_mode = AmbiguityMode::fix_and_hold;
@@ -239,6 +244,7 @@ class BaselineFilter {
   int antennas_;
   BaselineFilterOptions options_;
   bool started_ = false;
+  Time start_;  // of the first epoch
   Eigen::VectorXd x_;
   Eigen::MatrixXd p_;
   std::map<AmbiguityKey, int> ambiguity_index_;  // state index

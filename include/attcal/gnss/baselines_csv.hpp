@@ -46,6 +46,7 @@ struct BaselineOutputInfo {
   double elevation_mask_deg = 15.0;
   std::string systems;              ///< e.g. "GPS Galileo BeiDou QZSS"
   bool kinematic = true;
+  double static_start_s = 0.0;  ///< BaselineFilterOptions::static_start_s
   AmbiguityMode ambiguity_mode = AmbiguityMode::fix_and_hold;
 };
 

@@ -56,6 +56,9 @@ struct GnssSection {
   std::string systems = "GRECJ";        ///< RINEX system letters, of G R E C J I
   std::vector<std::string> signals;     ///< RINEX signal codes with the system letter ("G1C"); empty: all
   bool kinematic = true;                ///< the antennas move (false: a static pair at the dock)
+  /// With kinematic: seconds from the first epoch during which the antennas stand still (a
+  /// static start at the dock), [0, 86400].
+  double static_start_s = 0.0;
   double ratio_threshold = 3.0;         ///< LAMBDA's ratio test, [1, 1000]
   /// ambiguity_mode "fix-and-hold": accepted integers fed back to the float filter (false:
   /// "continuous"; gnss/baseline_filter.hpp).
