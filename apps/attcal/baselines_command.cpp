@@ -21,7 +21,9 @@
 #include "attcal/io/survey.hpp"
 #include "attcal/trial/baseline_outputs.hpp"
 #include "attcal/trial/raw_gnss.hpp"
+#include "attcal/trial/trial_stream.hpp"
 #include "output_dir.hpp"
+#include "progress.hpp"
 #include "command.hpp"
 
 namespace attcal::cli {
@@ -120,8 +122,12 @@ Runner add_baselines_command(CLI::App& app) {
       info.static_start_s = options.static_start_s;
       info.ambiguity_mode = options.ambiguity_mode;
     }
-    const BaselineRun run = process_baselines(o->obs, o->nav, options);
+    auto progress = std::make_unique<Progress>(o->quiet);
+    const trial::StreamOptions reading = progress->stream_options();
+    const BaselineRun run = process_baselines(o->obs, o->nav, options, trial::observation_progress(reading));
+    progress->stage("writing the outputs");
     trial::write_baseline_files(run, info, dir);
+    progress.reset();
 
     if (!o->quiet) {
       const BaselineRunCounts& c = run.counts;

@@ -4,6 +4,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <set>
 
@@ -621,7 +622,7 @@ AntennaObservations antenna_observations(const ObsHeader& header, const ObsEpoch
 }  // namespace
 
 BaselineRun process_baselines(const std::vector<std::string>& obs, const std::vector<std::string>& nav_files,
-                              const BaselineFilterOptions& options) {
+                              const BaselineFilterOptions& options, const ObservationProgress& progress) {
   if (obs.size() < 2) throw InputError("baselines: at least two observation files are needed");
   if (nav_files.empty()) throw InputError("baselines: no navigation file");
   NavData nav = read_rinex_nav(nav_files[0]);
@@ -637,6 +638,20 @@ BaselineRun process_baselines(const std::vector<std::string>& obs, const std::ve
   BaselineFilter filter(n, options);
   std::vector<RinexObsReader> readers;
   for (const auto& path : obs) readers.push_back(RinexObsReader::open(path));
+  std::uint64_t bytes_total = 0;
+  if (progress) {
+    for (const auto& path : obs) {
+      std::error_code ec;
+      const auto size = std::filesystem::file_size(path, ec);
+      bytes_total += ec ? 0 : size;
+    }
+  }
+  const auto report_progress = [&] {
+    if (!progress) return;
+    std::uint64_t bytes_read = 0;
+    for (const RinexObsReader& r : readers) bytes_read += r.bytes_read();
+    progress(bytes_read, bytes_total);
+  };
 
   BaselineRun run;
   auto& counts = run.counts;
@@ -743,6 +758,7 @@ BaselineRun process_baselines(const std::vector<std::string>& obs, const std::ve
       if (paired[ua])
         pending[ua] = next_observations(readers[ua], epochs[ua], counts.observation_epochs[ua], counts.event_epochs[ua], counts.unused[ua]);
     }
+    report_progress();
   }
   for (int a = 1; a < n; ++a) {
     const auto ua = static_cast<std::size_t>(a);
@@ -752,6 +768,7 @@ BaselineRun process_baselines(const std::vector<std::string>& obs, const std::ve
       pending[ua] = next_observations(readers[ua], epochs[ua], counts.observation_epochs[ua], counts.event_epochs[ua], counts.unused[ua]);
     }
   }
+  report_progress();  // the other antennas' epochs after antenna 1's last
   if (mean_count > 0) run.antenna1_mean_ecef_m /= static_cast<double>(mean_count);
   counts.slips = filter.slips();
   for (const RinexObsReader& r : readers) counts.reports.push_back(r.stats().report);

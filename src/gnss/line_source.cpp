@@ -49,11 +49,13 @@ bool LineSource::next(std::string_view& line) {
   std::size_t eol = text_.find('\n', pos_);
   while (eol == std::string_view::npos && refill()) eol = text_.find('\n', pos_);
   if (pos_ >= text_.size()) return false;
+  const std::size_t begin = pos_;
   const std::size_t end = eol == std::string_view::npos ? text_.size() : eol;
   line = text_.substr(pos_, end - pos_);
   unterminated_ = eol == std::string_view::npos;
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
   pos_ = end == text_.size() ? end : end + 1;
+  consumed_ += pos_ - begin;
   ++number_;
   last_ = line;
   return true;

@@ -5,6 +5,7 @@
 // repeat() makes the next call return the same line again (one line of look-ahead).
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -28,6 +29,8 @@ class LineSource {
   std::size_t number() const { return number_; }
   /// The line last returned ended the text without a line end: a file cut short may have cut it.
   bool unterminated() const { return unterminated_; }
+  /// Bytes of the lines returned so far, with their line ends.
+  std::uint64_t bytes_consumed() const { return consumed_; }
 
  private:
   LineSource() = default;
@@ -43,6 +46,7 @@ class LineSource {
   bool unterminated_ = false;
   std::string_view last_;
   std::size_t number_ = 0;
+  std::uint64_t consumed_ = 0;
 };
 
 }  // namespace attcal::gnss::detail

@@ -19,6 +19,8 @@ class ObsReaderImpl {
   ObsReaderImpl(std::unique_ptr<LineSource> lines, std::string source);
 
   bool next(ObsEpoch& epoch) { return header_.version >= 3.0 ? next_v3(epoch) : next_v2(epoch); }
+  /// Bytes of the text read so far.
+  std::uint64_t bytes_read() const { return lines_->bytes_consumed(); }
 
   ObsHeader header_;
   std::string source_;

@@ -128,5 +128,6 @@ const ObsHeader& RinexObsReader::header() const { return impl_->header_; }
 const std::string& RinexObsReader::source() const { return impl_->source_; }
 bool RinexObsReader::next(ObsEpoch& epoch) { return impl_->next(epoch); }
 const ObsReadStats& RinexObsReader::stats() const { return impl_->stats_; }
+std::uint64_t RinexObsReader::bytes_read() const { return impl_->bytes_read(); }
 
 }  // namespace attcal::gnss

@@ -27,10 +27,10 @@ gnss::BaselineFilterOptions baseline_options(const io::Survey& survey) {
   return o;
 }
 
-gnss::BaselineRun survey_baselines(const io::Survey& survey) {
+gnss::BaselineRun survey_baselines(const io::Survey& survey, const gnss::ObservationProgress& progress) {
   std::vector<std::string> obs;
   for (const io::SurveyAntenna& a : survey.antennas) obs.push_back(a.observations);
-  return gnss::process_baselines(obs, survey.gnss.navigation, baseline_options(survey));
+  return gnss::process_baselines(obs, survey.gnss.navigation, baseline_options(survey), progress);
 }
 
 std::vector<io::PositionLog> baseline_positions(const gnss::BaselineRun& baselines, const io::Survey& survey) {
@@ -75,8 +75,8 @@ void attach_baseline_covariances(AssembledEpochs& epochs, const AttitudeRun& run
   }
 }
 
-AttitudeRun run_raw_attitude(const io::Survey& survey) {
-  auto baselines = std::make_shared<const gnss::BaselineRun>(survey_baselines(survey));
+AttitudeRun run_raw_attitude(const io::Survey& survey, const gnss::ObservationProgress& progress) {
+  auto baselines = std::make_shared<const gnss::BaselineRun>(survey_baselines(survey, progress));
   std::vector<io::PositionLog> positions = baseline_positions(*baselines, survey);
   return solve_attitude(std::move(positions), antenna_geometry(survey), solve_options(survey),
                         survey.gnss.max_time_offset_s, std::move(baselines));

@@ -182,7 +182,11 @@ TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::Se
 
 TrialRun run_trial(const io::Survey& survey) {
   if (!survey.sensor) throw InputError(survey.path, 0, "no [sensor] section: nothing to compare");
-  AttitudeRun attitude = run_attitude(survey);
+  return run_trial(survey, run_attitude(survey));
+}
+
+TrialRun run_trial(const io::Survey& survey, AttitudeRun attitude) {
+  if (!survey.sensor) throw InputError(survey.path, 0, "no [sensor] section: nothing to compare");
   io::SensorReadOptions options = sensor_read_options(*survey.sensor);
   // Without a date in the survey, time-of-day sentences are dated from the GNSS data.
   if (!options.has_date && !attitude.epochs.empty()) options.date_reference = attitude.epochs.front().time;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "attcal/core/error.hpp"
+#include "attcal/trial/raw_gnss.hpp"
 #include "attcal/io/position_stream.hpp"
 #include "attcal/io/sensor_log.hpp"
 #include "attcal/time/leap_seconds.hpp"
@@ -432,9 +433,16 @@ class StreamedRun {
 
 }  // namespace
 
+gnss::ObservationProgress observation_progress(const StreamOptions& options) {
+  if (!options.progress) return {};
+  return [&options](std::uint64_t bytes_read, std::uint64_t bytes_total) { options.progress({bytes_read, bytes_total}); };
+}
+
 TrialRun stream_trial(const io::Survey& survey, const StreamOptions& options) {
   // Raw observations go through the carrier-phase filter epoch by epoch (raw_gnss.hpp).
-  if (!survey.sensor || survey.gnss.format == io::GnssFormat::rinex) return run_trial(survey);
+  if (survey.sensor && survey.gnss.format == io::GnssFormat::rinex)
+    return run_trial(survey, run_raw_attitude(survey, observation_progress(options)));
+  if (!survey.sensor) return run_trial(survey);
   try {
     return StreamedRun(survey, options, true).run();
   } catch (const TimesGoBack&) {
@@ -444,7 +452,7 @@ TrialRun stream_trial(const io::Survey& survey, const StreamOptions& options) {
 }
 
 AttitudeRun stream_attitude(const io::Survey& survey, const StreamOptions& options) {
-  if (survey.gnss.format == io::GnssFormat::rinex) return run_attitude(survey);
+  if (survey.gnss.format == io::GnssFormat::rinex) return run_raw_attitude(survey, observation_progress(options));
   try {
     return StreamedRun(survey, options, false).run().attitude;
   } catch (const TimesGoBack&) {

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -179,6 +180,24 @@ TEST(BaselineGeonet, FixAndHoldFixesEveryEpochWithinOneCentimetre) {
               r.epochs.back().fixed_ecef_m[0].norm());
   EXPECT_EQ(fixed, rtklib().size());
   EXPECT_NEAR(r.epochs.back().fixed_ecef_m[0].norm(), 3335.3892, 0.01);  // issue 9
+}
+
+// The reading reported for a progress display: after every antenna-1 epoch and at the end,
+// never going back, all the observation files' bytes at the end.
+TEST(BaselineGeonet, ProgressReachesEveryByteOfTheObservationFiles) {
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> calls;
+  const BaselineRun r = process_baselines(
+      {shared_path(kDir + "30400920.05o"), shared_path(kDir + "07590920.05o")},
+      {shared_path(kDir + "30400920.05n"), shared_path(kDir + "07590920.05n")}, static_gps(),
+      [&](std::uint64_t read, std::uint64_t total) { calls.emplace_back(read, total); });
+  const std::uint64_t sizes = std::filesystem::file_size(shared_path(kDir + "30400920.05o")) +
+                              std::filesystem::file_size(shared_path(kDir + "07590920.05o"));
+  ASSERT_EQ(calls.size(), r.counts.observation_epochs[0] + 1);
+  for (std::size_t k = 0; k < calls.size(); ++k) {
+    EXPECT_EQ(calls[k].second, sizes);
+    if (k > 0) EXPECT_GE(calls[k].first, calls[k - 1].first);
+  }
+  EXPECT_EQ(calls.back().first, sizes);
 }
 
 }  // namespace

@@ -173,6 +173,19 @@ TEST(RinexObs3, LastLineWithoutLineEndIsACutEpoch) {
   EXPECT_EQ(r.stats().report.rejected.reasons().at("truncated last epoch").examples.at(0), 9u);
 }
 
+// The bytes read, for a progress display: the header's once it is read, every byte of the text
+// at the end, LF and CRLF line ends and a last line without one (a cut epoch) alike.
+TEST(RinexObs3, BytesReadCountEveryByte) {
+  const std::string header = header_v3();
+  const std::string text = header + epoch_line_v3(2024, 6, 24, 8, 20, 0, 0, 1) + "G05" + obs_field(20000000.0) +
+                           "\r\n" + epoch_line_v3(2024, 6, 24, 8, 20, 1, 0, 1) + "G05" + obs_field(20000001.0);
+  RinexObsReader r(text, "bytes.obs");
+  EXPECT_EQ(r.bytes_read(), header.size());
+  EXPECT_EQ(read_all(r).size(), 1u);
+  EXPECT_TRUE(r.stats().truncated_last_epoch);
+  EXPECT_EQ(r.bytes_read(), text.size());
+}
+
 TEST(RinexObs3, HeaderErrorsNameFileAndLine) {
   auto message = [](const std::string& text) {
     try {

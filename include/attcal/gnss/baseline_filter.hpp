@@ -85,6 +85,8 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -296,11 +298,15 @@ struct BaselineRun {
   bool troposphere = false;  ///< modelled (BaselineFilterOptions::atmosphere_min_length_m)
 };
 
+/// Called after each antenna-1 epoch, and once when every file has been read, with the bytes of
+/// the observation files read so far and their sizes (for a progress display); may be empty.
+using ObservationProgress = std::function<void(std::uint64_t bytes_read, std::uint64_t bytes_total)>;
+
 /// The baselines of antennas 2..N (observation files obs[1..]) to antenna 1 (obs[0]) with the
 /// broadcast ephemerides of `nav` (merged), epoch by epoch; the single-point solutions (antenna
 /// 1's position, the receivers' clocks) use the options' systems and elevation mask. Throws
 /// InputError for unreadable files or invalid options.
 BaselineRun process_baselines(const std::vector<std::string>& obs, const std::vector<std::string>& nav,
-                              const BaselineFilterOptions& options = {});
+                              const BaselineFilterOptions& options = {}, const ObservationProgress& progress = {});
 
 }  // namespace attcal::gnss

@@ -32,6 +32,7 @@
 ///                                    line end and may be cut: the epoch is dropped)
 ///   "malformed header record in data" (an event's header record that cannot be read)
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -75,6 +76,8 @@ class RinexObsReader {
   /// of the data.
   bool next(ObsEpoch& epoch);
   const ObsReadStats& stats() const;
+  /// Bytes of the text read so far (header and records), for a progress display.
+  std::uint64_t bytes_read() const;
 
  private:
   explicit RinexObsReader(std::unique_ptr<detail::ObsReaderImpl> impl);

@@ -34,9 +34,10 @@ namespace attcal::trial {
 /// InputError naming the survey for a signal code the filter cannot use.
 gnss::BaselineFilterOptions baseline_options(const io::Survey& survey);
 
-/// The baselines of a rinex survey (its antennas' observation files, its navigation files).
-/// Throws InputError for a file that cannot be read.
-gnss::BaselineRun survey_baselines(const io::Survey& survey);
+/// The baselines of a rinex survey (its antennas' observation files, its navigation files),
+/// reporting the reading to `progress` (may be empty). Throws InputError for a file that cannot
+/// be read.
+gnss::BaselineRun survey_baselines(const io::Survey& survey, const gnss::ObservationProgress& progress = {});
 
 /// The position records of `baselines` (one log per antenna of `survey`, survey order; file
 /// names from the survey), with the accounting of every epoch record.
@@ -46,6 +47,7 @@ std::vector<io::PositionLog> baseline_positions(const gnss::BaselineRun& baselin
 /// covariance of its filter epoch; nothing when the run has no baselines.
 void attach_baseline_covariances(AssembledEpochs& epochs, const AttitudeRun& run);
 
-/// run_attitude for a rinex survey: baselines, positions, epochs, attitude.
-AttitudeRun run_raw_attitude(const io::Survey& survey);
+/// run_attitude for a rinex survey: baselines, positions, epochs, attitude; the reading of the
+/// observation files reported to `progress` (may be empty).
+AttitudeRun run_raw_attitude(const io::Survey& survey, const gnss::ObservationProgress& progress = {});
 }  // namespace attcal::trial

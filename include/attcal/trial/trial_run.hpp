@@ -60,6 +60,8 @@ io::SensorReadOptions sensor_read_options(const io::SensorSection& sensor);
 /// sensor date, or else the day of the first GNSS epoch (within 12 h). Throws InputError when the survey has no [sensor] section or an
 /// input cannot be read at all.
 TrialRun run_trial(const io::Survey& survey);
+/// The same from the survey's attitude run, already solved (run_attitude's).
+TrialRun run_trial(const io::Survey& survey, AttitudeRun attitude);
 
 /// Compares a sensor log already read with an attitude run (the library entry point under
 /// run_trial, also for logs that come from elsewhere). Without `survey_error` the systematic

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <functional>
 
+#include "attcal/gnss/baseline_filter.hpp"
 #include "attcal/io/survey.hpp"
 #include "attcal/trial/attitude_run.hpp"
 #include "attcal/trial/trial_run.hpp"
@@ -41,6 +42,10 @@ struct StreamOptions {
 
 /// run_trial, streamed. Throws what run_trial throws.
 TrialRun stream_trial(const io::Survey& survey, const StreamOptions& options = {});
+
+/// The options' progress as a raw-GNSS run's (its observation files' bytes); empty without one.
+/// The options must outlive the result.
+gnss::ObservationProgress observation_progress(const StreamOptions& options);
 
 /// run_attitude, streamed. Throws what run_attitude throws.
 AttitudeRun stream_attitude(const io::Survey& survey, const StreamOptions& options = {});
