@@ -233,6 +233,10 @@ TEST(RinexObs2, ContinuationLinesBlankSystemAndEvents) {
           header_line("types changed", "COMMENT");
   text += epoch_line_v2(5, 4, 2, 0, 1, 0.0, 0, {"G01"}) + obs_field(2.0e7) + obs_field(41.0) + "\n";
   RinexObsReader r(text, "mem.05o");
+  // The header's types before the event redefines them.
+  ASSERT_EQ(r.header().codes_of(System::gps).size(), types.size());
+  EXPECT_EQ(r.header().codes_of(System::gps)[3].type, 'C');  // P2: a pseudorange
+  EXPECT_EQ(r.header().codes_of(System::gps)[3].attribute, 'P');
   const auto epochs = read_all(r);
   ASSERT_EQ(epochs.size(), 3u);
   const ObsEpoch& e = epochs[0];
@@ -248,8 +252,6 @@ TEST(RinexObs2, ContinuationLinesBlankSystemAndEvents) {
   EXPECT_FALSE(e.value(s14, 2)->present());
   EXPECT_DOUBLE_EQ(e.value(s14, 3)->value, 2e7 + 14.5);
   EXPECT_DOUBLE_EQ(e.value(s14, 5)->value, 54.0);  // the second line of the record
-  EXPECT_EQ(r.header().codes_of(System::gps)[3].type, 'C');  // P2: a pseudorange
-  EXPECT_EQ(r.header().codes_of(System::gps)[3].attribute, 'P');
   EXPECT_EQ(epochs[1].flag, EpochFlag::header_info);
   EXPECT_FALSE(epochs[1].has_time);
   ASSERT_EQ(r.header().codes_of(System::gps).size(), 2u);  // redefined by the event
