@@ -24,7 +24,7 @@ attcal_module(gnss
     obs_summary.cpp
     pos_writer.cpp
     # carrier-phase baselines
-    double_difference.cpp rigid_body_check.cpp baseline_filter.cpp
+    double_difference.cpp rigid_body_check.cpp baseline_filter.cpp baseline_run.cpp
     baselines_csv.cpp
     # integer ambiguities (LAMBDA)
     lambda_decorrelation.cpp lambda_search.cpp lambda_success_rate.cpp lambda_partial_fix.cpp

@@ -195,7 +195,9 @@ TEST(BaselineGeonet, ProgressReachesEveryByteOfTheObservationFiles) {
   ASSERT_EQ(calls.size(), r.counts.observation_epochs[0] + 1);
   for (std::size_t k = 0; k < calls.size(); ++k) {
     EXPECT_EQ(calls[k].second, sizes);
-    if (k > 0) EXPECT_GE(calls[k].first, calls[k - 1].first);
+    if (k > 0) {
+      EXPECT_GE(calls[k].first, calls[k - 1].first);
+    }
   }
   EXPECT_EQ(calls.back().first, sizes);
 }

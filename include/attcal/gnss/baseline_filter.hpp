@@ -241,6 +241,9 @@ class BaselineFilter {
                     std::vector<std::map<SatelliteId, bool>>& slipped,
                     std::vector<std::set<std::pair<SatelliteId, SignalId>>>& checked);
   int add_state(double value, double variance);
+  /// (7) for the fixed subset: pt_s = P T_S^T (n x p), q_s = T_S P T_S^T, misclosure =
+  /// a_fixed - T_S x (cycles).
+  void hold(const Eigen::MatrixXd& pt_s, const Eigen::MatrixXd& q_s, const Eigen::VectorXd& misclosure);
   void remove_states(const std::vector<int>& indices);
 
   int antennas_;
