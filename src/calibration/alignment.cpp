@@ -128,10 +128,19 @@ Alignment SensorAligner::finish() {
 
 Alignment align(std::span<const Time> gnss_epochs, std::span<const attitude::AttitudeSample> sensor,
                 const AlignOptions& options) {
+  // The two streams merged by time (the sensor's by stamp - latency_s): each epoch is added just
+  // before the first sample at or after it, so that the aligner waits on a bracket's epochs
+  // alone. The result is that of adding every epoch first (the feeding rule above).
   SensorAligner aligner(options);
   aligner.reserve(gnss_epochs.size());
-  for (const Time& t : gnss_epochs) aligner.add_epoch(t);
-  for (const attitude::AttitudeSample& s : sensor) aligner.push(s);
+  std::size_t next = 0;
+  for (const attitude::AttitudeSample& s : sensor) {
+    const Time shifted = s.time.plus_seconds(-options.latency_s);
+    // Nanoseconds compared as they are: the aligner itself refuses times on two scales.
+    while (next < gnss_epochs.size() && gnss_epochs[next].ns() <= shifted.ns()) aligner.add_epoch(gnss_epochs[next++]);
+    aligner.push(s);
+  }
+  while (next < gnss_epochs.size()) aligner.add_epoch(gnss_epochs[next++]);
   return aligner.finish();
 }
 

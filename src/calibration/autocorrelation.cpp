@@ -26,14 +26,17 @@ std::vector<double> dense(std::span<const double> x, std::span<const std::int64_
 
 // The lag sums g(k) = sum over grid pairs (i, i + k) both present of d_i d_{i+k}, kBatch
 // consecutive lags per pass over the present values: each lag's sum adds the same products in the
-// same order (ascending i) as a pass of its own would, so the sums are exactly those; the lags'
-// additions are interleaved so that they overlap in the processor, and the holes of the grid are
-// never visited.
+// same order (ascending i) as a pass of its own would, so the sums are exactly those. The holes
+// of the grid hold zeros in the copy read here: a product with a hole adds +-0 and leaves the sum
+// as it was, so the inner loop over the batch's lags needs no test and the compiler vectorises it;
+// the holes are never visited as the first value of a pair.
 class LagSums {
  public:
-  explicit LagSums(const std::vector<double>& d) : d_(d) {
+  explicit LagSums(const std::vector<double>& d) : z_(d.size()) {
     for (std::size_t i = 0; i < d.size(); ++i) {
-      if (!std::isnan(d[i])) present_.push_back(i);
+      if (std::isnan(d[i])) continue;
+      z_[i] = d[i];
+      present_.push_back(i);
     }
   }
 
@@ -43,18 +46,20 @@ class LagSums {
   }
 
  private:
-  static constexpr std::size_t kBatch = 8;
+  static constexpr std::size_t kBatch = 16;
 
   void fill(std::size_t k0) {
     double s[kBatch] = {};
-    const std::size_t n = d_.size();
+    const std::size_t n = z_.size();
+    const double* z = z_.data();
     for (const std::size_t i : present_) {
       if (i + k0 >= n) break;
-      const double a = d_[i];
-      const double* b = d_.data() + i + k0;
-      const std::size_t lags = std::min(kBatch, n - i - k0);
-      for (std::size_t l = 0; l < lags; ++l) {
-        if (!std::isnan(b[l])) s[l] += a * b[l];
+      const double a = z[i];
+      const double* b = z + i + k0;
+      if (n - i - k0 >= kBatch) {
+        for (std::size_t l = 0; l < kBatch; ++l) s[l] += a * b[l];
+      } else {
+        for (std::size_t l = 0; l < n - i - k0; ++l) s[l] += a * b[l];
       }
     }
     std::copy(s, s + kBatch, sums_);
@@ -62,7 +67,7 @@ class LagSums {
     filled_ = true;
   }
 
-  const std::vector<double>& d_;
+  std::vector<double> z_;  // the values on the grid, 0 in the holes
   std::vector<std::size_t> present_;
   bool filled_ = false;
   std::size_t first_ = 0;  // lag of sums_[0]

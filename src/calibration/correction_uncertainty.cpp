@@ -48,19 +48,41 @@ AngleUncertainty correction_uncertainty(std::span<const double> d, std::span<con
   return u;
 }
 
+namespace {
+
+// J = N^-1 A^T M^-1 with the sizes fixed for K baselines (Eigen::Dynamic: any). The condition
+// f = R l_i - b_i has B = [diag(R, ..., R), -I] (eq. 13) and the l's and b's are uncorrelated,
+// so M = B C B^T = diag(R) C_ll diag(R)^T + C_bf, formed by 3 x 3 blocks.
+template <int K>
+Eigen::MatrixXd sensitivity(const attitude::EpochObservations& obs, const attitude::ConditionLinearization& lin) {
+  constexpr int kRows = K == Eigen::Dynamic ? Eigen::Dynamic : 3 * K;
+  const Eigen::Index k = obs.baselines();
+  const Eigen::Matrix3d r = lin.b.topLeftCorner<3, 3>();
+  Eigen::Matrix<double, kRows, kRows> mm(3 * k, 3 * k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    for (Eigen::Index j = 0; j < k; ++j) {
+      mm.template block<3, 3>(3 * i, 3 * j) = r * obs.cov_ll_m2.block<3, 3>(3 * i, 3 * j) * r.transpose() +
+                                              obs.cov_bf_m2.block<3, 3>(3 * i, 3 * j);
+    }
+  }
+  const Eigen::Matrix<double, kRows, 3> a = lin.a;
+  const Eigen::LLT<Eigen::Matrix<double, kRows, kRows>> llt(mm);
+  const Eigen::Matrix<double, kRows, 3> m_inv_a = llt.solve(a);  // M^-1 A
+  const Eigen::Matrix3d n = a.transpose() * m_inv_a;              // N
+  Eigen::MatrixXd j = n.ldlt().solve(m_inv_a.transpose());        // N^-1 A^T M^-1 (M symmetric)
+  j.row(0) *= -1.0;                                               // marine heading = -h
+  return j;
+}
+
+}  // namespace
+
 Eigen::MatrixXd survey_sensitivity(const attitude::EpochObservations& obs, const attitude::PaperAngles& angles) {
   const attitude::ConditionLinearization lin = attitude::linearize_conditions(angles, obs.ll_m, obs.bf_m);
-  const Eigen::Index m = 3 * obs.baselines();
-  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(2 * m, 2 * m);
-  c.topLeftCorner(m, m) = obs.cov_ll_m2;
-  c.bottomRightCorner(m, m) = obs.cov_bf_m2;
-  const Eigen::MatrixXd mm = lin.b * c * lin.b.transpose();
-  const Eigen::LLT<Eigen::MatrixXd> llt(mm);
-  const Eigen::MatrixXd m_inv_a = llt.solve(lin.a);              // M^-1 A
-  const Eigen::Matrix3d n = lin.a.transpose() * m_inv_a;         // N
-  Eigen::MatrixXd j = n.ldlt().solve(m_inv_a.transpose());       // N^-1 A^T M^-1 (M symmetric)
-  j.row(0) *= -1.0;                                              // marine heading = -h
-  return j;
+  switch (obs.baselines()) {
+    case 2: return sensitivity<2>(obs, lin);
+    case 3: return sensitivity<3>(obs, lin);
+    default: return sensitivity<Eigen::Dynamic>(obs, lin);
+  }
 }
 
 }  // namespace attcal::calibration
