@@ -15,7 +15,6 @@ namespace attcal::calibration {
 namespace {
 
 constexpr std::size_t kMinEpochs = 10;
-constexpr double kStep = 1e-7;  // rad, central-difference step
 constexpr int kMaxIterations = 20;
 constexpr double kTolerance = 1e-12;
 constexpr std::size_t kJacobianBlock = std::size_t{1} << 16;  // epochs whose Jacobians are held at once
@@ -26,41 +25,9 @@ Eigen::Matrix3d so3_exp(const Eigen::Vector3d& delta) {
   return Eigen::AngleAxisd(angle, delta / angle).toRotationMatrix();
 }
 
-Eigen::Vector3d as_vector(const attitude::MarineAttitude& m) { return {m.heading_rad, m.pitch_rad, m.roll_rad}; }
-
 // sensor - predicted, heading wrapped; NaN where the sensor lacks the angle.
 Eigen::Vector3d residual(const attitude::MarineAttitude& s, const attitude::MarineAttitude& p) {
   return {wrap_pi(s.heading_rad - p.heading_rad), s.pitch_rad - p.pitch_rad, s.roll_rad - p.roll_rad};
-}
-
-// exp([+-kStep e_c]x) R_hat for c = x, y, z: the perturbed estimates of the central differences,
-// formed once per linearisation (the product with each epoch's R_g then is what it was).
-struct Perturbed {
-  Eigen::Matrix3d plus[3], minus[3];
-};
-
-Perturbed perturbed(const Eigen::Matrix3d& r_hat) {
-  Perturbed p;
-  for (int c = 0; c < 3; ++c) {
-    Eigen::Vector3d e = Eigen::Vector3d::Zero();
-    e[c] = kStep;
-    p.plus[c] = so3_exp(e) * r_hat;
-    p.minus[c] = so3_exp(-e) * r_hat;
-  }
-  return p;
-}
-
-// d predicted angles / d delta at R_hat (3x3, columns delta_x, delta_y, delta_z).
-Eigen::Matrix3d prediction_jacobian(const Perturbed& r_hat, const Eigen::Matrix3d& r_g) {
-  Eigen::Matrix3d j;
-  for (int c = 0; c < 3; ++c) {
-    const attitude::MarineAttitude plus = attitude::to_marine(attitude::paper_angles_from_rotation(r_hat.plus[c] * r_g));
-    const attitude::MarineAttitude minus = attitude::to_marine(attitude::paper_angles_from_rotation(r_hat.minus[c] * r_g));
-    j.col(c) = Eigen::Vector3d(wrap_pi(plus.heading_rad - minus.heading_rad), plus.pitch_rad - minus.pitch_rad,
-                               plus.roll_rad - minus.roll_rad) /
-               (2.0 * kStep);
-  }
-  return j;
 }
 
 // Mounting angles of a rotation: marine, heading in (-pi, pi].
@@ -74,6 +41,32 @@ attitude::MarineAttitude mounting_angles(const Eigen::Matrix3d& r) {
 
 attitude::MarineAttitude predicted_sensor(const Eigen::Matrix3d& r_mis, const attitude::MarineAttitude& gnss) {
   return attitude::to_marine(attitude::paper_angles_from_rotation(r_mis * attitude::rotation_ll_to_bf(attitude::to_paper(gnss))));
+}
+
+// d (marine angles of exp([delta]x) R) / d delta at delta = 0 (3x3, columns delta_x, delta_y,
+// delta_z; rows heading, pitch, roll): for R = R_hat R_g the predicted sensor's angles, for
+// R = R_hat the mounting angles. The chain rule through
+// paper_angles_from_rotation's p = atan2(m12, hypot(m10, m11)), h = atan2(-m10, m11),
+// r = atan2(-m02, m22) with dR = [delta]x R, whose rows are
+//   dR_0 = -dz R_1 + dy R_2,   dR_1 = dz R_0 - dx R_2,   dR_2 = -dy R_0 + dx R_1.
+// At pitch +-90 deg (hypot(m10, m11) below paper_angles_from_rotation's 1e-12) heading and roll
+// are not differentiable; their rows are 0 there.
+Eigen::Matrix3d angle_jacobian(const Eigen::Matrix3d& m) {
+  const double c = std::hypot(m(1, 0), m(1, 1));
+  Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
+  for (int axis = 0; axis < 3; ++axis) {
+    // d m(1, k), d m(0, 2), d m(2, 2) for delta along this axis.
+    Eigen::RowVector3d d1 = axis == 0 ? Eigen::RowVector3d(-m.row(2)) : axis == 1 ? Eigen::RowVector3d::Zero() : Eigen::RowVector3d(m.row(0));
+    const double d02 = axis == 0 ? 0.0 : axis == 1 ? m(2, 2) : -m(1, 2);
+    const double d22 = axis == 0 ? m(1, 2) : axis == 1 ? -m(0, 2) : 0.0;
+    const double dc = c > 0.0 ? (m(1, 0) * d1[0] + m(1, 1) * d1[1]) / c : 0.0;
+    j(1, axis) = (c * d1[2] - m(1, 2) * dc) / (c * c + m(1, 2) * m(1, 2));
+    if (!(c > 1e-12)) continue;
+    const double dh = (-m(1, 1) * d1[0] + m(1, 0) * d1[1]) / (c * c);
+    j(0, axis) = -dh;  // marine heading = -h
+    j(2, axis) = (-m(2, 2) * d02 + m(0, 2) * d22) / (m(0, 2) * m(0, 2) + m(2, 2) * m(2, 2));
+  }
+  return j;
 }
 
 MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttitude> gnss,
@@ -141,11 +134,10 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   // take(k, J_k) for every epoch in order, the Jacobians at r_hat formed a block at a time.
   std::vector<Eigen::Matrix3d> jac(std::min(n, kJacobianBlock));
   auto each_jacobian = [&](const auto& take) {
-    const Perturbed around = perturbed(r_hat);
     for (std::size_t first = 0; first < n; first += jac.size()) {
       const std::size_t count = std::min(jac.size(), n - first);
       detail::parallel_ranges(count, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) jac[i] = prediction_jacobian(around, epochs[first + i].r_g);
+        for (std::size_t i = begin; i < end; ++i) jac[i] = angle_jacobian(r_hat * epochs[first + i].r_g);
       });
       for (std::size_t i = 0; i < count; ++i) take(first + i, jac[i]);
     }
@@ -206,14 +198,8 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   std::vector<Eigen::Vector3d>().swap(score);
   const Eigen::Matrix3d h_inv = h.inverse();
   const Eigen::Matrix3d cov_delta = h_inv * s * h_inv;
-  Eigen::Matrix3d g_angles;
-  for (int c = 0; c < 3; ++c) {
-    Eigen::Vector3d e = Eigen::Vector3d::Zero();
-    e[c] = kStep;
-    const Eigen::Vector3d plus = as_vector(mounting_angles(so3_exp(e) * r_hat));
-    const Eigen::Vector3d minus = as_vector(mounting_angles(so3_exp(-e) * r_hat));
-    g_angles.col(c) = Eigen::Vector3d(wrap_pi(plus[0] - minus[0]), plus[1] - minus[1], plus[2] - minus[2]) / (2.0 * kStep);
-  }
+  // The mounting angles' own Jacobian: wrapping heading to (-pi, pi] does not change its derivative.
+  const Eigen::Matrix3d g_angles = angle_jacobian(r_hat);
 
   est.ok = true;
   est.bandwidth = bandwidth;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "attcal/calibration/autocorrelation.hpp"
@@ -70,6 +71,35 @@ TEST(Misalignment, CovarianceMatchesTheScatterOverSeeds) {
   }
   EXPECT_GT(chi2, 37.5);
   EXPECT_LT(chi2, 88.4);
+}
+
+TEST(AngleJacobian, IsTheCentralDifferenceOfTheAnglesOfALeftRotation) {
+  // Attitudes across the heading wrap at north, steep pitch and roll, and a tilted mounting. The
+  // central difference with step 1e-6 rad has truncation error ~ step^2 ~ 1e-12 (the angles'
+  // third derivatives are O(1) away from pitch +-90 deg) and rounding ~ 1e-16 / step ~ 1e-10, so
+  // 1e-8 rad/rad is far above both and far below the Jacobian's O(1) entries.
+  const double step = 1e-6;
+  const attitude::MarineAttitude cases[] = {{deg_to_rad(0.01), deg_to_rad(2.0), deg_to_rad(-3.0)},
+                                            {deg_to_rad(359.99), deg_to_rad(-5.0), deg_to_rad(10.0)},
+                                            {deg_to_rad(123.0), deg_to_rad(40.0), deg_to_rad(-60.0)},
+                                            {deg_to_rad(250.0), deg_to_rad(-70.0), deg_to_rad(170.0)}};
+  const Eigen::Matrix3d mounting = attitude::rotation_ll_to_bf(attitude::to_paper({0.02, -0.01, 0.015}));
+  for (const attitude::MarineAttitude& a : cases) {
+    const Eigen::Matrix3d r = mounting * attitude::rotation_ll_to_bf(attitude::to_paper(a));
+    const Eigen::Matrix3d j = angle_jacobian(r);
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Vector3d axis = Eigen::Vector3d::Unit(c);
+      const Eigen::Matrix3d plus = Eigen::AngleAxisd(step, axis).toRotationMatrix() * r;
+      const Eigen::Matrix3d minus = Eigen::AngleAxisd(-step, axis).toRotationMatrix() * r;
+      const attitude::MarineAttitude p = attitude::to_marine(attitude::paper_angles_from_rotation(plus));
+      const attitude::MarineAttitude m = attitude::to_marine(attitude::paper_angles_from_rotation(minus));
+      const Eigen::Vector3d numeric = Eigen::Vector3d(wrap_pi(p.heading_rad - m.heading_rad), p.pitch_rad - m.pitch_rad,
+                                                      wrap_pi(p.roll_rad - m.roll_rad)) /
+                                      (2.0 * step);
+      EXPECT_LT((j.col(c) - numeric).norm(), 1e-8) << "axis " << c << " at heading " << rad_to_deg(a.heading_rad)
+                                                    << ": " << j.col(c).transpose() << " against " << numeric.transpose();
+    }
+  }
 }
 
 }  // namespace

@@ -30,12 +30,13 @@
 ///     residuals in the sensor's own angles, r_{a,k} = x_{a,k}^sensor - angle_a(R_mis R_g,k)
 ///     (heading wrapped), weighted per angle by 1 / s_a^2 (s_a^2 the angle's residual variance,
 ///     re-estimated each iteration): the sensor's noise lives in its angles, very unequal between
-///     heading and pitch/roll. Jacobians by central differences (step 1e-7 rad). Stops when
+///     heading and pitch/roll. Jacobians analytic (the chain rule through the angles' atan2s,
+///     misalignment.cpp). Stops when
 ///     |delta| < 1e-12 rad or after 20 steps.
 ///  3. Covariance: the HAC (Newey-West) sandwich H^-1 S H^-1, H = sum_k J_k^T W J_k, S from
 ///     the scores g_k = J_k^T W r_k with Bartlett weights and bandwidth the largest Geyer
 ///     truncation lag of the three score components (autocorrelation.hpp); mapped from delta to
-///     the mounting angles by the numerical Jacobian of the angles of exp([delta]x) R_hat.
+///     the mounting angles by the Jacobian of the angles of exp([delta]x) R_hat.
 ///
 /// Explained spread: per angle, the population std of the differences sensor - GNSS about their
 /// mean (std_before) and of the residuals after the rotation (std_after), over the same epochs.
@@ -82,5 +83,11 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
 /// The sensor's angles predicted for GNSS attitude `gnss` through mounting rotation r_mis
 /// (marine, radians): the angles of r_mis R(gnss).
 attitude::MarineAttitude predicted_sensor(const Eigen::Matrix3d& r_mis, const attitude::MarineAttitude& gnss);
+
+/// d(marine heading, pitch, roll of exp([delta]x) r) / d delta at delta = 0, rad/rad (3 x 3,
+/// columns delta_x, delta_y, delta_z of a rotation vector on the left, in r's target frame;
+/// rows heading, pitch, roll). Analytic; at pitch +-90 deg, where heading and roll are not
+/// differentiable, their rows are 0.
+Eigen::Matrix3d angle_jacobian(const Eigen::Matrix3d& r);
 
 }  // namespace attcal::calibration
