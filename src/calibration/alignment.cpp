@@ -126,22 +126,76 @@ Alignment SensorAligner::finish() {
   return std::exchange(result_, Alignment{});
 }
 
+AlignmentCursor::AlignmentCursor(std::span<const attitude::AttitudeSample> sensor, const AlignOptions& options)
+    : sensor_(sensor), options_(options) {
+  std::string why;
+  if (!options_.is_valid(&why)) throw InputError("alignment options: " + why);
+  shift_ns_ = std::llround(-options_.latency_s * 1e9);  // as Time::plus_seconds(-latency_s)
+}
+
+std::size_t AlignmentCursor::next_kept(std::size_t i) const {
+  std::size_t j = i + 1;
+  while (j < sensor_.size() && sensor_[j].time.ns() <= sensor_[i].time.ns()) ++j;
+  return j;
+}
+
+std::optional<AlignedSample> AlignmentCursor::at(const Time& t, std::string_view* why) {
+  const auto fail = [why](std::string_view reason) {
+    if (why != nullptr) *why = reason;
+    return std::optional<AlignedSample>();
+  };
+  while (after_ < sensor_.size() && shifted_ns(after_) < t.ns()) {
+    before_ = after_;
+    after_ = next_kept(after_);
+  }
+  if (after_ == sensor_.size()) return fail(kOutsideSensorSpan);
+  if (shifted_ns(after_) == t.ns()) return take(sensor_[after_], t);
+  if (before_ == kNone) return fail(kOutsideSensorSpan);
+  attitude::AttitudeSample a = sensor_[before_], b = sensor_[after_];
+  a.time = Time(shifted_ns(before_), a.time.scale());
+  b.time = Time(shifted_ns(after_), b.time.scale());
+  if (static_cast<double>(b.time.ns() - a.time.ns()) > options_.max_gap_s * 1e9) return fail(kSensorGap);
+  return interpolate(a, b, t);
+}
+
 Alignment align(std::span<const Time> gnss_epochs, std::span<const attitude::AttitudeSample> sensor,
                 const AlignOptions& options) {
-  // The two streams merged by time (the sensor's by stamp - latency_s): each epoch is added just
-  // before the first sample at or after it, so that the aligner waits on a bracket's epochs
-  // alone. The result is that of adding every epoch first (the feeding rule above).
-  SensorAligner aligner(options);
-  aligner.reserve(gnss_epochs.size());
-  std::size_t next = 0;
+  AlignmentCursor cursor(sensor, options);
+  // Every time on the scale of the first one (used only when there is a first one).
+  const TimeScale scale = !gnss_epochs.empty() ? gnss_epochs.front().scale()
+                          : !sensor.empty()    ? sensor.front().time.scale()
+                                               : TimeScale::gpst;
+  const auto check_scale = [scale](const Time& t) {
+    if (t.scale() == scale) return;
+    throw std::invalid_argument("alignment: sensor and GNSS times on different scales (" +
+                                std::string(to_string(scale)) + " and " + std::string(to_string(t.scale())) +
+                                "): convert the sensor's stamps first");
+  };
+  Alignment out;
+  std::optional<std::int64_t> last_kept_ns;
   for (const attitude::AttitudeSample& s : sensor) {
-    const Time shifted = s.time.plus_seconds(-options.latency_s);
-    // Nanoseconds compared as they are: the aligner itself refuses times on two scales.
-    while (next < gnss_epochs.size() && gnss_epochs[next].ns() <= shifted.ns()) aligner.add_epoch(gnss_epochs[next++]);
-    aligner.push(s);
+    check_scale(s.time);
+    if (last_kept_ns && s.time.ns() <= *last_kept_ns) {
+      out.samples_skipped.add(kTimeNotIncreasing, s.line);
+    } else {
+      last_kept_ns = s.time.ns();
+    }
   }
-  while (next < gnss_epochs.size()) aligner.add_epoch(gnss_epochs[next++]);
-  return aligner.finish();
+  out.at_epoch.resize(gnss_epochs.size());
+  std::optional<std::int64_t> latest_epoch_ns;
+  for (std::size_t k = 0; k < gnss_epochs.size(); ++k) {
+    const Time& t = gnss_epochs[k];
+    check_scale(t);
+    if (latest_epoch_ns && t.ns() < *latest_epoch_ns) {
+      out.epochs_unaligned.add(kEpochTimeNotIncreasing, k + 1);
+      continue;
+    }
+    latest_epoch_ns = t.ns();
+    std::string_view why;
+    out.at_epoch[k] = cursor.at(t, &why);
+    if (!out.at_epoch[k]) out.epochs_unaligned.add(why, k + 1);
+  }
+  return out;
 }
 
 }  // namespace attcal::calibration

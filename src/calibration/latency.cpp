@@ -41,35 +41,54 @@ AngleSums angle_sums(std::span<const Eigen::Vector3d> difference, std::span<cons
   return s;
 }
 
-// Pooled pitch/roll correlation of sensor and GNSS at one alignment (the sensor at each epoch).
-double pooled_correlation(const GnssSeries& series, std::span<const std::optional<AlignedSample>> at_epoch) {
-  double cov = 0.0, vs = 0.0, vg = 0.0;
-  std::size_t used = 0;
-  for (int a = 1; a <= 2; ++a) {
-    double ms = 0.0, mg = 0.0;
-    std::size_t n = 0;
-    auto sensor_angle = [&](std::size_t k) { return a == 1 ? at_epoch[k]->pitch_rad : at_epoch[k]->roll_rad; };
-    auto gnss_angle = [&](std::size_t k) { return a == 1 ? series.attitude[k].pitch_rad : series.attitude[k].roll_rad; };
-    for (std::size_t k = 0; k < series.size(); ++k) {
-      if (!at_epoch[k] || std::isnan(sensor_angle(k))) continue;
-      ms += sensor_angle(k);
-      mg += gnss_angle(k);
-      ++n;
+// Pooled pitch/roll correlation of sensor and GNSS with the sensor aligned at `options`, walked
+// twice (the means, then the centred sums) without keeping the alignment.
+double pooled_correlation(const GnssSeries& series, std::span<const attitude::AttitudeSample> sensor,
+                          const AlignOptions& options) {
+  const auto gnss_angle = [&](std::size_t k, int a) {
+    return a == 0 ? series.attitude[k].pitch_rad : series.attitude[k].roll_rad;
+  };
+  const auto sensor_angle = [](const AlignedSample& s, int a) { return a == 0 ? s.pitch_rad : s.roll_rad; };
+  double ms[2] = {}, mg[2] = {};
+  std::size_t n[2] = {};
+  AlignmentCursor means(sensor, options);
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const std::optional<AlignedSample> s = means.at(series.time[k]);
+    for (int a = 0; s && a < 2; ++a) {
+      if (std::isnan(sensor_angle(*s, a))) continue;
+      ms[a] += sensor_angle(*s, a);
+      mg[a] += gnss_angle(k, a);
+      ++n[a];
     }
-    if (n < 3) continue;
-    ms /= static_cast<double>(n);
-    mg /= static_cast<double>(n);
-    for (std::size_t k = 0; k < series.size(); ++k) {
-      if (!at_epoch[k] || std::isnan(sensor_angle(k))) continue;
-      const double x = sensor_angle(k) - ms, y = gnss_angle(k) - mg;
-      cov += x * y;
-      vs += x * x;
-      vg += y * y;
-    }
-    used += n;
   }
-  if (used < 3 || !(vs > 0.0) || !(vg > 0.0)) return LatencyFit::kNaN;
-  return cov / std::sqrt(vs * vg);
+  double cov[2] = {}, vs[2] = {}, vg[2] = {};
+  for (int a = 0; a < 2; ++a) {
+    ms[a] /= static_cast<double>(n[a]);
+    mg[a] /= static_cast<double>(n[a]);
+  }
+  AlignmentCursor sums(sensor, options);
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const std::optional<AlignedSample> s = sums.at(series.time[k]);
+    for (int a = 0; s && a < 2; ++a) {
+      if (n[a] < 3 || std::isnan(sensor_angle(*s, a))) continue;
+      const double x = sensor_angle(*s, a) - ms[a], y = gnss_angle(k, a) - mg[a];
+      cov[a] += x * y;
+      vs[a] += x * x;
+      vg[a] += y * y;
+    }
+  }
+  // Each angle enters only with at least three epochs.
+  std::size_t used = 0;
+  double c = 0.0, v_s = 0.0, v_g = 0.0;
+  for (int a = 0; a < 2; ++a) {
+    if (n[a] < 3) continue;
+    used += n[a];
+    c += cov[a];
+    v_s += vs[a];
+    v_g += vg[a];
+  }
+  if (used < 3 || !(v_s > 0.0) || !(v_g > 0.0)) return LatencyFit::kNaN;
+  return c / std::sqrt(v_s * v_g);
 }
 
 }  // namespace
@@ -192,7 +211,7 @@ LatencyEstimate estimate_latency(const GnssSeries& series, std::span<const attit
     for (std::size_t k = begin; k < end; ++k) {
       const double s = (static_cast<int>(k) - half) * options.curve_step_s;
       shifted.latency_s = configured.latency_s + s;
-      est.curve[k] = {s, pooled_correlation(series, align(series.time, sensor, shifted).at_epoch)};
+      est.curve[k] = {s, pooled_correlation(series, sensor, shifted)};
     }
   }, 1);
   std::size_t best = est.curve.size();

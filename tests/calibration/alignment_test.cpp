@@ -272,6 +272,59 @@ TEST(Alignment, InvalidOptionsAreRejected) {
 // ---------------------------------------------------------------------------------------------
 // Streaming
 
+TEST(Alignment, TheCursorGivesWhatAnAlignerFedEveryEpochFirstGives) {
+  // An irregular log against the streaming aligner fed as align() once was: every epoch, then
+  // every sample. Gaps over max_gap_s, samples repeated and out of order, epochs repeated, out of
+  // order, on a sample's (shifted) time, before the first and after the last sample, a latency
+  // that is no whole number of sample periods.
+  const Motion m{[](double s) { return deg_to_rad(170.0 + 25.0 * std::sin(0.7 * s)); },
+                 [](double s) { return deg_to_rad(2.0 * std::sin(1.3 * s)); },
+                 [](double s) { return deg_to_rad(6.0 * std::cos(0.9 * s)); }};
+  std::vector<AttitudeSample> sensor;
+  for (const AttitudeSample& s : sample(m, 40.0)) {
+    const double t = seconds_from_start(s.time);
+    if ((t > 7.0 && t < 7.5) || (t > 21.0 && t < 21.15)) continue;  // a gap over 0.2 s, one under
+    sensor.push_back(s);
+    if (sensor.size() % 97 == 0) sensor.push_back(s);                              // repeated
+    if (sensor.size() % 211 == 0) sensor.push_back(sensor[sensor.size() - 5]);     // out of order
+  }
+  const AlignOptions options{0.2, 0.123};
+  std::vector<Time> gnss = epochs(-1.0, 42.0, 10.0);
+  gnss.insert(gnss.begin() + 100, gnss[100]);                     // repeated
+  gnss.insert(gnss.begin() + 200, gnss[150]);                     // out of order
+  gnss.insert(gnss.begin() + 250, sensor[600].time.plus_seconds(-0.123));  // on a sample
+  std::sort(gnss.begin() + 240, gnss.begin() + 260, [](const Time& a, const Time& b) { return earlier(a, b); });
+
+  SensorAligner aligner(options);
+  for (const Time& t : gnss) aligner.add_epoch(t);
+  for (const AttitudeSample& s : sensor) aligner.push(s);
+  const Alignment reference = aligner.finish();
+  const Alignment walked = align(gnss, sensor, options);
+
+  ASSERT_EQ(walked.at_epoch.size(), reference.at_epoch.size());
+  for (std::size_t i = 0; i < gnss.size(); ++i) {
+    ASSERT_EQ(walked.at_epoch[i].has_value(), reference.at_epoch[i].has_value()) << "epoch " << i;
+    if (!reference.at_epoch[i]) continue;
+    EXPECT_EQ(walked.at_epoch[i]->heading_rad, reference.at_epoch[i]->heading_rad) << i;
+    EXPECT_EQ(walked.at_epoch[i]->pitch_rad, reference.at_epoch[i]->pitch_rad) << i;
+    EXPECT_EQ(walked.at_epoch[i]->roll_rad, reference.at_epoch[i]->roll_rad) << i;
+  }
+  for (const RejectionTally* t : {&walked.epochs_unaligned, &walked.samples_skipped}) EXPECT_GT(t->total(), 0U);
+  for (const std::string_view reason : {kSensorGap, kOutsideSensorSpan, kEpochTimeNotIncreasing}) {
+    EXPECT_GT(reference.epochs_unaligned.count(reason), 0U) << reason;
+  }
+  const auto same = [](const RejectionTally& a, const RejectionTally& b) {
+    if (a.reasons().size() != b.reasons().size() || a.total() != b.total()) return false;
+    for (const auto& [reason, r] : a.reasons()) {
+      const auto it = b.reasons().find(reason);
+      if (it == b.reasons().end() || it->second.count != r.count || it->second.examples != r.examples) return false;
+    }
+    return true;
+  };
+  EXPECT_TRUE(same(walked.epochs_unaligned, reference.epochs_unaligned));
+  EXPECT_TRUE(same(walked.samples_skipped, reference.samples_skipped));
+}
+
 TEST(SensorAligner, InterleavedFeedingGivesTheSameResultWithBoundedMemory) {
   const Motion m{[](double s) { return deg_to_rad(30.0 * std::sin(s)); }, [](double s) { return deg_to_rad(std::sin(2 * s)); },
                  [](double s) { return deg_to_rad(5.0 * std::cos(s)); }};

@@ -155,7 +155,34 @@ class SensorAligner {
   Alignment result_;
 };
 
-/// The sensor's attitude at each GNSS epoch: a SensorAligner fed every epoch, then every sample.
+/// A forward walk over sensor samples in stamp order that aligns epochs of non-decreasing time one
+/// at a time by the rules above, storing nothing: what align() is made of, and the diagnostics'
+/// re-alignments at other latencies. A sample not later than the last one kept is passed over,
+/// as SensorAligner skips it (the latency shifts every stamp alike, so the samples kept do not
+/// depend on it). Epochs and samples on one scale (align() checks; the cursor does not).
+class AlignmentCursor {
+ public:
+  /// `sensor` must outlive the cursor. Throws InputError when the options are invalid.
+  AlignmentCursor(std::span<const attitude::AttitudeSample> sensor, const AlignOptions& options);
+
+  /// The sensor at epoch t, t not earlier than the previous call's; nullopt where the epoch is not
+  /// aligned, with the reason (kSensorGap, kOutsideSensorSpan) in *why when given.
+  std::optional<AlignedSample> at(const Time& t, std::string_view* why = nullptr);
+
+ private:
+  std::int64_t shifted_ns(std::size_t i) const { return sensor_[i].time.ns() + shift_ns_; }
+  std::size_t next_kept(std::size_t i) const;
+
+  std::span<const attitude::AttitudeSample> sensor_;
+  AlignOptions options_;
+  std::int64_t shift_ns_ = 0;  // added to each stamp: -latency_s, as SensorAligner::push applies it
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::size_t before_ = kNone;  // the kept sample before after_, kNone while there is none
+  std::size_t after_ = 0;       // the first kept sample not earlier than the last epoch asked
+};
+
+/// The sensor's attitude at each GNSS epoch, walked with an AlignmentCursor: the result of a
+/// SensorAligner fed every epoch, then every sample.
 /// gnss_epochs in increasing time order, sensor in increasing stamp order (violations are
 /// counted, as above); both on one scale (std::invalid_argument otherwise). Throws InputError
 /// when the options are invalid.
