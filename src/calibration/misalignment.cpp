@@ -185,16 +185,23 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     for (std::size_t k = 0; k < n; ++k) comp[k] = score[k][c];
     bandwidth = std::max(bandwidth, effective_sample_size(comp, index).truncation_lag);
   }
-  Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < n; ++i) {
-    s += score[i] * score[i].transpose();
-    for (std::size_t j = i + 1; j < n && epochs[j].index - epochs[i].index <= static_cast<std::int64_t>(bandwidth); ++j) {
-      const double lag = static_cast<double>(epochs[j].index - epochs[i].index);
-      const double w = 1.0 - lag / static_cast<double>(bandwidth + 1);
-      const Eigen::Matrix3d gamma = score[i] * score[j].transpose();
-      s += w * (gamma + gamma.transpose());
-    }
+  // S = sum_i g_i g_i^T + sum_{0 < lag <= L} w_lag (G_lag + G_lag^T), G_lag = sum_i g_i g_{i+lag}^T,
+  // summed as sum_i (g_i g_i^T + g_i u_i^T + u_i g_i^T) with u_i = sum_j w_{lag(i, j)} g_j over the
+  // epochs j within L grid steps after i: the neighbours weighted first, one outer product an epoch.
+  std::vector<double> bartlett(bandwidth + 1);
+  for (std::size_t lag = 1; lag <= bandwidth; ++lag) {
+    bartlett[lag] = 1.0 - static_cast<double>(lag) / static_cast<double>(bandwidth + 1);
   }
+  Eigen::Matrix3d s = Eigen::Matrix3d::Zero(), cross = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Vector3d u = Eigen::Vector3d::Zero();
+    for (std::size_t j = i + 1; j < n && epochs[j].index - epochs[i].index <= static_cast<std::int64_t>(bandwidth); ++j) {
+      u += bartlett[static_cast<std::size_t>(epochs[j].index - epochs[i].index)] * score[j];
+    }
+    s += score[i] * score[i].transpose();
+    cross += score[i] * u.transpose();
+  }
+  s += cross + cross.transpose();
   std::vector<Eigen::Vector3d>().swap(score);
   const Eigen::Matrix3d h_inv = h.inverse();
   const Eigen::Matrix3d cov_delta = h_inv * s * h_inv;
