@@ -9,34 +9,21 @@
 namespace attcal::calibration {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The values laid out densely on their grid span, NaN where the grid has no value.
-std::vector<double> dense(std::span<const double> x, std::span<const std::int64_t> index) {
-  assert(x.size() == index.size());
-  if (x.empty()) return {};
-  const std::int64_t span = index.back() - index.front() + 1;
-  std::vector<double> d(static_cast<std::size_t>(span), kNaN);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    assert(i == 0 || index[i] > index[i - 1]);
-    d[static_cast<std::size_t>(index[i] - index.front())] = x[i];
-  }
-  return d;
-}
-
-// The lag sums g(k) = sum over grid pairs (i, i + k) both present of d_i d_{i+k}, kBatch
-// consecutive lags per pass over the present values: each lag's sum adds the same products in the
-// same order (ascending i) as a pass of its own would, so the sums are exactly those. The holes
-// of the grid hold zeros in the copy read here: a product with a hole adds +-0 and leaves the sum
-// as it was, so the inner loop over the batch's lags needs no test and the compiler vectorises it;
-// the holes are never visited as the first value of a pair.
+// The lag sums g(k) = sum over grid pairs (i, i + k) both present of d_i d_{i+k}, d = x - mean,
+// kBatch consecutive lags per pass over the present values: each lag's sum adds the same products
+// in the same order (ascending i) as a pass of its own would, so the sums are exactly those. The
+// values are laid out densely on their grid span with zeros in the holes: a product with a hole
+// adds +-0 and leaves the sum as it was, so the inner loop over the batch's lags needs no test and
+// the compiler vectorises it; the holes are never visited as the first value of a pair.
 class LagSums {
  public:
-  explicit LagSums(const std::vector<double>& d) : z_(d.size()) {
-    for (std::size_t i = 0; i < d.size(); ++i) {
-      if (std::isnan(d[i])) continue;
-      z_[i] = d[i];
-      present_.push_back(i);
+  LagSums(std::span<const double> x, std::span<const std::int64_t> index, double mean) : index_(index) {
+    assert(x.size() == index.size());
+    if (x.empty()) return;
+    z_.assign(static_cast<std::size_t>(index.back() - index.front() + 1), 0.0);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      assert(i == 0 || index[i] > index[i - 1]);
+      z_[offset(i)] = x[i] - mean;
     }
   }
 
@@ -44,15 +31,20 @@ class LagSums {
     if (!filled_ || lag < first_ || lag >= first_ + kBatch) fill(lag);
     return sums_[lag - first_];
   }
+  // Grid steps the values span (the last index - the first + 1).
+  std::size_t span() const { return z_.size(); }
 
  private:
   static constexpr std::size_t kBatch = 16;
+
+  std::size_t offset(std::size_t i) const { return static_cast<std::size_t>(index_[i] - index_.front()); }
 
   void fill(std::size_t k0) {
     double s[kBatch] = {};
     const std::size_t n = z_.size();
     const double* z = z_.data();
-    for (const std::size_t i : present_) {
+    for (std::size_t v = 0; v < index_.size(); ++v) {
+      const std::size_t i = offset(v);
       if (i + k0 >= n) break;
       const double a = z[i];
       const double* b = z + i + k0;
@@ -67,21 +59,17 @@ class LagSums {
     filled_ = true;
   }
 
-  std::vector<double> z_;  // the values on the grid, 0 in the holes
-  std::vector<std::size_t> present_;
+  std::span<const std::int64_t> index_;
+  std::vector<double> z_;  // x - mean on the grid, 0 in the holes
   bool filled_ = false;
   std::size_t first_ = 0;  // lag of sums_[0]
   double sums_[kBatch] = {};
 };
 
-// Centred dense layout and its lag-0 sum of squares.
-std::vector<double> centred_dense(std::span<const double> x, std::span<const std::int64_t> index) {
+double mean_of(std::span<const double> x) {
   double mean = 0.0;
   for (double v : x) mean += v;
-  mean /= static_cast<double>(x.size());
-  std::vector<double> c(x.begin(), x.end());
-  for (double& v : c) v -= mean;
-  return dense(c, index);
+  return mean / static_cast<double>(x.size());
 }
 
 // Geyer's initial positive sequence on the lag sums g(k) (g(0) > 0): tau_int and the truncation
@@ -126,8 +114,7 @@ std::vector<double> autocorrelation(std::span<const double> x, std::span<const s
   std::vector<double> rho(max_lag + 1, 0.0);
   rho[0] = 1.0;
   if (x.size() < 2) return rho;
-  const std::vector<double> d = centred_dense(x, index);
-  LagSums g(d);
+  LagSums g(x, index, mean_of(x));
   const double c0 = g(0);
   if (!(c0 > 0.0)) return rho;
   for (std::size_t k = 1; k <= max_lag; ++k) rho[k] = g(k) / c0;
@@ -140,8 +127,7 @@ EffectiveSampleSize effective_sample_size(std::span<const double> x, std::span<c
   if (e.n == 0) return e;
   e.n_eff = static_cast<double>(e.n);
   if (e.n < 2) return e;
-  const std::vector<double> d = centred_dense(x, index);
-  LagSums g(d);
+  LagSums g(x, index, mean_of(x));
   const double c0 = g(0);
   if (!(c0 > 0.0)) return e;
   geyer(g, c0, e.n / 2, e.tau_int, e.truncation_lag);
@@ -151,10 +137,9 @@ EffectiveSampleSize effective_sample_size(std::span<const double> x, std::span<c
 
 double hac_variance(std::span<const double> psi, std::span<const std::int64_t> index, std::size_t bandwidth) {
   if (psi.empty()) return 0.0;
-  const std::vector<double> d = dense(psi, index);
-  LagSums g(d);
+  LagSums g(psi, index, 0.0);
   double v = g(0);
-  for (std::size_t k = 1; k <= bandwidth && k < d.size(); ++k) {
+  for (std::size_t k = 1; k <= bandwidth && k < g.span(); ++k) {
     const double w = 1.0 - static_cast<double>(k) / static_cast<double>(bandwidth + 1);
     v += 2.0 * w * g(k);
   }
