@@ -2,6 +2,7 @@
 #include "attcal/trial/solve_epoch.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "attcal/trial/epoch_observations.hpp"
 
@@ -23,7 +24,7 @@ attitude::EpochAttitude rejected(const GnssEpoch& epoch, std::string_view why, i
 }  // namespace
 
 attitude::EpochAttitude solve_epoch(const GnssEpoch& epoch, const AntennaGeometry& geometry,
-                                    const SolveOptions& options) {
+                                    const SolveOptions& options, AdjustedObservations* adjusted) {
   if (epoch.antenna[0] == nullptr) return rejected(epoch, kAntenna1Missing, 0);
   if (!good_enough(epoch.antenna[0], options.min_quality)) return rejected(epoch, kAntenna1BelowQuality, 0);
 
@@ -35,8 +36,8 @@ attitude::EpochAttitude solve_epoch(const GnssEpoch& epoch, const AntennaGeometr
   while (true) {
     const int n = static_cast<int>(use.size());
     if (n < 3) return rejected(epoch, kTooFewAntennas, n);
-    const attitude::GaussHelmertSolution s =
-        attitude::solve_gauss_helmert(epoch_observations(epoch, use, geometry, options.covariance), options.adjustment);
+    attitude::EpochObservations observations = epoch_observations(epoch, use, geometry, options.covariance);
+    const attitude::GaussHelmertSolution s = attitude::solve_gauss_helmert(observations, options.adjustment);
     // A rejection names its reason; an adjustment that stopped without converging (maximum
     // iterations, a non-finite iterate) has rejection none, so it must not take that text ("ok").
     if (s.rejection != attitude::Rejection::none) return rejected(epoch, attitude::to_string(s.rejection), n);
@@ -62,6 +63,7 @@ attitude::EpochAttitude solve_epoch(const GnssEpoch& epoch, const AntennaGeometr
     out.global_test_passed = s.global_test.passed;
     out.antennas = n;
     out.excluded_antenna = excluded;
+    if (adjusted != nullptr) *adjusted = {std::move(observations), std::move(use)};
     return out;
   }
 }

@@ -45,24 +45,34 @@ io::SensorReadOptions sensor_read_options(const io::SensorSection& s) {
 
 namespace detail {
 
-Eigen::MatrixXd epoch_survey_sensitivity(const GnssEpoch& g, const attitude::EpochAttitude& e,
-                                         const AntennaGeometry& geometry, const SolveOptions& solve) {
-  // The antennas solve_epoch used: those at min_quality, less the one data snooping removed.
-  std::vector<std::size_t> use;
-  for (std::size_t a = 0; a < g.antenna.size(); ++a) {
-    const io::PositionRecord* r = g.antenna[a];
-    if (r == nullptr || static_cast<int>(r->quality) > static_cast<int>(solve.min_quality)) continue;
-    if (!e.excluded_antenna.empty() && geometry.names[a] == e.excluded_antenna) continue;
-    use.push_back(a);
-  }
+Eigen::MatrixXd epoch_survey_sensitivity(const AdjustedObservations& adjusted, const attitude::EpochAttitude& e,
+                                         std::size_t antennas) {
+  const std::vector<std::size_t>& use = adjusted.antennas;
   if (use.size() != static_cast<std::size_t>(e.antennas) || use.empty() || use.front() != 0) return {};
-  const attitude::EpochObservations obs = epoch_observations(g, use, geometry, solve.covariance);
-  const Eigen::MatrixXd j = calibration::survey_sensitivity(obs, attitude::to_paper(e.attitude));
-  Eigen::MatrixXd full = Eigen::MatrixXd::Zero(3, static_cast<Eigen::Index>(3 * (geometry.bf_m.size() - 1)));
+  const Eigen::MatrixXd j = calibration::survey_sensitivity(adjusted.observations, attitude::to_paper(e.attitude));
+  Eigen::MatrixXd full = Eigen::MatrixXd::Zero(3, static_cast<Eigen::Index>(3 * (antennas - 1)));
   for (std::size_t p = 1; p < use.size(); ++p) {
     full.middleCols(static_cast<Eigen::Index>(3 * (use[p] - 1)), 3) = j.middleCols(static_cast<Eigen::Index>(3 * (p - 1)), 3);
   }
   return full;
+}
+
+Eigen::MatrixXd epoch_survey_sensitivity(const GnssEpoch& g, const attitude::EpochAttitude& e,
+                                         const AntennaGeometry& geometry, const SolveOptions& solve) {
+  // The antennas solve_epoch used: those at min_quality, less the one data snooping removed.
+  AdjustedObservations adjusted;
+  for (std::size_t a = 0; a < g.antenna.size(); ++a) {
+    const io::PositionRecord* r = g.antenna[a];
+    if (r == nullptr || static_cast<int>(r->quality) > static_cast<int>(solve.min_quality)) continue;
+    if (!e.excluded_antenna.empty() && geometry.names[a] == e.excluded_antenna) continue;
+    adjusted.antennas.push_back(a);
+  }
+  if (adjusted.antennas.size() != static_cast<std::size_t>(e.antennas) || adjusted.antennas.empty() ||
+      adjusted.antennas.front() != 0) {
+    return {};
+  }
+  adjusted.observations = epoch_observations(g, adjusted.antennas, geometry, solve.covariance);
+  return epoch_survey_sensitivity(adjusted, e, geometry.bf_m.size());
 }
 
 calibration::AlignOptions align_options(const io::SensorSection& options) {

@@ -23,6 +23,11 @@ namespace attcal::trial::detail {
 /// antenna, or rejected under its status; examples are 1-based epoch numbers).
 void add_epoch(AttitudeRun& run, attitude::EpochAttitude e);
 
+/// J (survey_sensitivities) of solved epoch `e` from what its adjustment was given, mapped onto
+/// the columns of `antennas` antennas; an empty matrix where antenna 1 is not the first used.
+Eigen::MatrixXd epoch_survey_sensitivity(const AdjustedObservations& adjusted, const attitude::EpochAttitude& e,
+                                         std::size_t antennas);
+
 /// J (survey_sensitivities) of solved epoch `e`, rebuilt from its assembled epoch `g`; an empty
 /// matrix where the antennas it used cannot be told.
 Eigen::MatrixXd epoch_survey_sensitivity(const GnssEpoch& g, const attitude::EpochAttitude& e,

@@ -149,13 +149,14 @@ void solve_block(EpochBlock& b, const SolveSettings& s) {
   b.sensitivity.resize(n);
   GnssEpoch g;
   g.antenna.resize(b.antennas);
+  AdjustedObservations adjusted;
   for (std::size_t i = 0; i < n; ++i) {
     g.time = b.time[i];
     for (std::size_t a = 0; a < b.antennas; ++a) {
       g.antenna[a] = b.filled[i * b.antennas + a] ? &b.records[i * b.antennas + a] : nullptr;
     }
-    attitude::EpochAttitude& e = b.epochs.emplace_back(solve_epoch(g, s.geometry, s.solve));
-    if (e.solved && s.sensitivity) b.sensitivity[i] = detail::epoch_survey_sensitivity(g, e, s.geometry, s.solve);
+    attitude::EpochAttitude& e = b.epochs.emplace_back(solve_epoch(g, s.geometry, s.solve, s.sensitivity ? &adjusted : nullptr));
+    if (e.solved && s.sensitivity) b.sensitivity[i] = detail::epoch_survey_sensitivity(adjusted, e, b.antennas);
   }
 }
 

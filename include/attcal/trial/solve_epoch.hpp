@@ -12,6 +12,7 @@
 
 #include "attcal/attitude/epoch_attitude.hpp"
 #include "attcal/attitude/gauss_helmert.hpp"
+#include "attcal/attitude/observations.hpp"
 #include "attcal/io/survey.hpp"
 #include "attcal/trial/epoch_assembly.hpp"
 
@@ -40,7 +41,16 @@ inline constexpr std::string_view kTooFewAntennas = "fewer than 3 antennas at mi
 inline constexpr std::string_view kNotConverged = "adjustment did not converge";
 inline constexpr std::string_view kAntenna1Outlier = "antenna 1 rejected by data snooping";
 
+/// What a solved epoch's final adjustment was given: its observations and the antennas they came
+/// from (indices into GnssEpoch::antenna, antenna 1 first), for the survey sensitivity.
+struct AdjustedObservations {
+  attitude::EpochObservations observations;
+  std::vector<std::size_t> antennas;
+};
+
+/// The attitude of one epoch, or the reason it has none. When `adjusted` is given and the epoch
+/// is solved, it receives the final adjustment's observations.
 attitude::EpochAttitude solve_epoch(const GnssEpoch& epoch, const AntennaGeometry& geometry,
-                                    const SolveOptions& options);
+                                    const SolveOptions& options, AdjustedObservations* adjusted = nullptr);
 
 }  // namespace attcal::trial
