@@ -179,12 +179,16 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   // 3. HAC sandwich.
   std::vector<std::int64_t> index(n);
   for (std::size_t k = 0; k < n; ++k) index[k] = epochs[k].index;
-  std::size_t bandwidth = 0;
-  for (int c = 0; c < 3; ++c) {
-    std::vector<double> comp(n);
-    for (std::size_t k = 0; k < n; ++k) comp[k] = score[k][c];
-    bandwidth = std::max(bandwidth, effective_sample_size(comp, index).truncation_lag);
-  }
+  // The three components' truncation lags, one thread each where there are threads.
+  std::size_t lags[3] = {};
+  detail::parallel_ranges(3, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c) {
+      std::vector<double> comp(n);
+      for (std::size_t k = 0; k < n; ++k) comp[k] = score[k][static_cast<Eigen::Index>(c)];
+      lags[c] = effective_sample_size(comp, index).truncation_lag;
+    }
+  }, 1);
+  const std::size_t bandwidth = std::max({lags[0], lags[1], lags[2]});
   // S = sum_i g_i g_i^T + sum_{0 < lag <= L} w_lag (G_lag + G_lag^T), G_lag = sum_i g_i g_{i+lag}^T,
   // summed as sum_i (g_i g_i^T + g_i u_i^T + u_i g_i^T) with u_i = sum_j w_{lag(i, j)} g_j over the
   // epochs j within L grid steps after i: the neighbours weighted first, one outer product an epoch.
@@ -192,15 +196,23 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   for (std::size_t lag = 1; lag <= bandwidth; ++lag) {
     bartlett[lag] = 1.0 - static_cast<double>(lag) / static_cast<double>(bandwidth + 1);
   }
+  // The u_i on both cores (each its own), then summed in order.
+  std::vector<Eigen::Vector3d> u(n, Eigen::Vector3d::Zero());
+  detail::parallel_ranges(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (std::size_t j = i + 1; j < n && index[j] - index[i] <= static_cast<std::int64_t>(bandwidth); ++j) {
+        sum += bartlett[static_cast<std::size_t>(index[j] - index[i])] * score[j];
+      }
+      u[i] = sum;
+    }
+  });
   Eigen::Matrix3d s = Eigen::Matrix3d::Zero(), cross = Eigen::Matrix3d::Zero();
   for (std::size_t i = 0; i < n; ++i) {
-    Eigen::Vector3d u = Eigen::Vector3d::Zero();
-    for (std::size_t j = i + 1; j < n && epochs[j].index - epochs[i].index <= static_cast<std::int64_t>(bandwidth); ++j) {
-      u += bartlett[static_cast<std::size_t>(epochs[j].index - epochs[i].index)] * score[j];
-    }
     s += score[i] * score[i].transpose();
-    cross += score[i] * u.transpose();
+    cross += score[i] * u[i].transpose();
   }
+  std::vector<Eigen::Vector3d>().swap(u);
   s += cross + cross.transpose();
   std::vector<Eigen::Vector3d>().swap(score);
   const Eigen::Matrix3d h_inv = h.inverse();

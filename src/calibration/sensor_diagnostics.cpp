@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "attcal/calibration/autocorrelation.hpp"
+#include "parallel_ranges.hpp"
 
 namespace attcal::calibration {
 namespace {
@@ -55,18 +56,23 @@ SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::span<const atti
   const AlignedSeries at_configured = align_series(series, sensor, configured);
   AngleUncertainty* rows[3] = {&out.uncertainty.heading, &out.uncertainty.pitch, &out.uncertainty.roll};
   out.has_systematic = survey != nullptr;
-  for (int a = 0; a < 3; ++a) {
-    std::vector<double> d;
-    std::vector<std::int64_t> index;
-    for (std::size_t k = 0; k < series.size(); ++k) {
-      if (std::isnan(at_configured.difference[k][a])) continue;
-      d.push_back(at_configured.difference[k][a]);
-      index.push_back(grid.index[k]);
+  // The three angles are independent: one thread each where there are threads.
+  bool systematic_known[3] = {true, true, true};
+  detail::parallel_ranges(3, [&](std::size_t begin, std::size_t end) {
+    for (int a = static_cast<int>(begin); a < static_cast<int>(end); ++a) {
+      std::vector<double> d;
+      std::vector<std::int64_t> index;
+      for (std::size_t k = 0; k < series.size(); ++k) {
+        if (std::isnan(at_configured.difference[k][a])) continue;
+        d.push_back(at_configured.difference[k][a]);
+        index.push_back(grid.index[k]);
+      }
+      const double sys = survey ? systematic_sd(*survey, at_configured, a) : AngleUncertainty::kNaN;
+      systematic_known[a] = !(survey && std::isnan(sys) && !d.empty());
+      *rows[a] = correction_uncertainty(d, index, sys);
     }
-    const double sys = survey ? systematic_sd(*survey, at_configured, a) : AngleUncertainty::kNaN;
-    if (survey && std::isnan(sys) && !d.empty()) out.has_systematic = false;
-    *rows[a] = correction_uncertainty(d, index, sys);
-  }
+  }, 1);
+  for (const bool known : systematic_known) out.has_systematic = out.has_systematic && known;
   return out;
 }
 
