@@ -73,10 +73,18 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
                                            std::span<const std::optional<AlignedSample>> sensor,
                                            std::span<const std::int64_t> grid_index) {
   MisalignmentEstimate est;
+  // An epoch used: R_g as a unit quaternion (a third of the matrix's memory, the matrix formed
+  // where it is used), and the epoch's place in the inputs and on the grid.
   struct Epoch {
-    Eigen::Matrix3d r_g;
-    attitude::MarineAttitude s;  // the sensor's angles
+    Eigen::Quaterniond q_g;
+    std::size_t k;
     std::int64_t index;
+    Eigen::Matrix3d r_g() const { return q_g.toRotationMatrix(); }
+  };
+  // The sensor's angles at an epoch.
+  auto sensor_angles = [&](const Epoch& e) {
+    const AlignedSample& a = *sensor[e.k];
+    return attitude::MarineAttitude{a.heading_rad, a.pitch_rad, a.roll_rad};
   };
   auto usable = [&](std::size_t k) {
     return sensor[k] && !std::isnan(sensor[k]->pitch_rad) && !std::isnan(sensor[k]->roll_rad);
@@ -87,9 +95,7 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   epochs.reserve(usable_epochs);  // exactly: the largest vector here, never grown by doubling
   for (std::size_t k = 0; k < gnss.size(); ++k) {
     if (!usable(k)) continue;
-    epochs.push_back({attitude::rotation_ll_to_bf(attitude::to_paper(gnss[k])),
-                      {sensor[k]->heading_rad, sensor[k]->pitch_rad, sensor[k]->roll_rad},
-                      grid_index[k]});
+    epochs.push_back({attitude::quaternion_ll_to_bf(attitude::to_paper(gnss[k])), k, grid_index[k]});
   }
   est.epochs = epochs.size();
   if (epochs.size() < kMinEpochs) {
@@ -100,9 +106,9 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   // 1. Chordal mean projected onto SO(3).
   Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
   for (const Epoch& e : epochs) {
-    attitude::MarineAttitude s = e.s;
-    if (std::isnan(s.heading_rad)) s.heading_rad = attitude::to_marine(attitude::paper_angles_from_rotation(e.r_g)).heading_rad;
-    sum += attitude::rotation_ll_to_bf(attitude::to_paper(s)) * e.r_g.transpose();
+    attitude::MarineAttitude s = sensor_angles(e);
+    if (std::isnan(s.heading_rad)) s.heading_rad = gnss[e.k].heading_rad;
+    sum += attitude::rotation_ll_to_bf(attitude::to_paper(s)) * e.r_g().transpose();
   }
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(sum, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d fix = Eigen::Matrix3d::Identity();
@@ -119,7 +125,8 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     Eigen::Vector3d count = Eigen::Vector3d::Zero();
     detail::parallel_ranges(n, [&](std::size_t begin, std::size_t end) {
       for (std::size_t k = begin; k < end; ++k) {
-        r[k] = residual(epochs[k].s, attitude::to_marine(attitude::paper_angles_from_rotation(r_hat * epochs[k].r_g)));
+        r[k] = residual(sensor_angles(epochs[k]),
+                        attitude::to_marine(attitude::paper_angles_from_rotation(r_hat * epochs[k].r_g())));
       }
     });
     for (std::size_t k = 0; k < n; ++k) {
@@ -137,7 +144,7 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     for (std::size_t first = 0; first < n; first += jac.size()) {
       const std::size_t count = std::min(jac.size(), n - first);
       detail::parallel_ranges(count, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) jac[i] = angle_jacobian(r_hat * epochs[first + i].r_g);
+        for (std::size_t i = begin; i < end; ++i) jac[i] = angle_jacobian(r_hat * epochs[first + i].r_g());
       });
       for (std::size_t i = 0; i < count; ++i) take(first + i, jac[i]);
     }
@@ -200,11 +207,11 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   std::vector<Eigen::Vector3d> u(n, Eigen::Vector3d::Zero());
   detail::parallel_ranges(n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
       for (std::size_t j = i + 1; j < n && index[j] - index[i] <= static_cast<std::int64_t>(bandwidth); ++j) {
-        sum += bartlett[static_cast<std::size_t>(index[j] - index[i])] * score[j];
+        weighted += bartlett[static_cast<std::size_t>(index[j] - index[i])] * score[j];
       }
-      u[i] = sum;
+      u[i] = weighted;
     }
   });
   Eigen::Matrix3d s = Eigen::Matrix3d::Zero(), cross = Eigen::Matrix3d::Zero();
@@ -228,16 +235,14 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   est.sd_rad = est.covariance_rad2.diagonal().cwiseSqrt();
 
   // Explained spread over the same epochs.
-  std::vector<attitude::MarineAttitude> gnss_angles(n);
-  for (std::size_t k = 0; k < n; ++k) gnss_angles[k] = attitude::to_marine(attitude::paper_angles_from_rotation(epochs[k].r_g));
   for (int a = 0; a < 3; ++a) {
     double mb = 0.0, ma = 0.0;
     std::size_t count = 0;
     std::vector<double> before, after;
     for (std::size_t k = 0; k < n; ++k) {
       if (std::isnan(r[k][a])) continue;
-      const attitude::MarineAttitude& gk = gnss_angles[k];
-      const attitude::MarineAttitude& sk = epochs[k].s;
+      const attitude::MarineAttitude& gk = gnss[epochs[k].k];
+      const attitude::MarineAttitude sk = sensor_angles(epochs[k]);
       const double d = a == 0 ? wrap_pi(sk.heading_rad - gk.heading_rad) : a == 1 ? sk.pitch_rad - gk.pitch_rad : sk.roll_rad - gk.roll_rad;
       before.push_back(d);
       after.push_back(r[k][a]);
