@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "attcal/report/attitude_csv.hpp"
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <iterator>
@@ -19,12 +20,12 @@ void write_attitude_csv(std::span<const attitude::EpochAttitude> epochs, const T
   for (const attitude::EpochAttitude& e : epochs) {
     const std::string t = format_iso(e.time, 3);
     if (!e.solved) {
-      fmt::format_to(std::back_inserter(out), "{},,,,,,,,{},{}\n", t, e.antennas, e.status);
+      fmt::format_to(std::back_inserter(out), FMT_COMPILE("{},,,,,,,,{},{}\n"), t, e.antennas, e.status);
       detail::hand_on(out, write);
       continue;
     }
     const Eigen::Vector3d sd = e.sd_rad();
-    fmt::format_to(std::back_inserter(out), "{},{:.7f},{:.7f},{:.7f},{:.2f},{:.2f},{:.2f},{:.3f},{},{}\n", t,
+    fmt::format_to(std::back_inserter(out), FMT_COMPILE("{},{:.7f},{:.7f},{:.7f},{:.2f},{:.2f},{:.2f},{:.3f},{},{}\n"), t,
                    wrap_360_deg(rad_to_deg(e.attitude.heading_rad)), rad_to_deg(e.attitude.pitch_rad),
                    rad_to_deg(e.attitude.roll_rad), rad_to_arcsec(sd[0]), rad_to_arcsec(sd[1]),
                    rad_to_arcsec(sd[2]), e.sigma0, e.antennas,

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "attcal/report/comparison_report.hpp"
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -22,9 +23,10 @@ nlohmann::json precision_json(const calibration::AngleStatistics& s) {
 }
 
 // A comma and v with `decimals` decimals (nothing after the comma where v is not finite).
-void put_cell(fmt::memory_buffer& out, double v, int decimals) {
+template <int Decimals>
+void put_cell(fmt::memory_buffer& out, double v) {
   out.push_back(',');
-  if (std::isfinite(v)) fmt::format_to(std::back_inserter(out), "{:.{}f}", v, decimals);
+  if (std::isfinite(v)) fmt::format_to(std::back_inserter(out), FMT_COMPILE("{:.{}f}"), v, Decimals);
 }
 
 std::string dms(double rad) { return std::isfinite(rad) ? calibration::format_dms(rad) : std::string("-"); }
@@ -61,15 +63,15 @@ void write_comparison_csv(std::span<const calibration::EpochDifference> differen
   for (const calibration::EpochDifference& d : differences) {
     const std::string t = format_iso(d.time, 3);
     out.append(t.data(), t.data() + t.size());
-    put_cell(out, heading_deg(d.gnss.heading_rad), 7);
-    put_cell(out, rad_to_deg(d.gnss.pitch_rad), 7);
-    put_cell(out, rad_to_deg(d.gnss.roll_rad), 7);
-    put_cell(out, heading_deg(d.sensor.heading_rad), 7);
-    put_cell(out, rad_to_deg(d.sensor.pitch_rad), 7);
-    put_cell(out, rad_to_deg(d.sensor.roll_rad), 7);
-    put_cell(out, rad_to_arcsec(d.heading_rad), 2);
-    put_cell(out, rad_to_arcsec(d.pitch_rad), 2);
-    put_cell(out, rad_to_arcsec(d.roll_rad), 2);
+    put_cell<7>(out, heading_deg(d.gnss.heading_rad));
+    put_cell<7>(out, rad_to_deg(d.gnss.pitch_rad));
+    put_cell<7>(out, rad_to_deg(d.gnss.roll_rad));
+    put_cell<7>(out, heading_deg(d.sensor.heading_rad));
+    put_cell<7>(out, rad_to_deg(d.sensor.pitch_rad));
+    put_cell<7>(out, rad_to_deg(d.sensor.roll_rad));
+    put_cell<2>(out, rad_to_arcsec(d.heading_rad));
+    put_cell<2>(out, rad_to_arcsec(d.pitch_rad));
+    put_cell<2>(out, rad_to_arcsec(d.roll_rad));
     out.push_back('\n');
     detail::hand_on(out, write);
   }

@@ -4,5 +4,5 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 file(READ ${PROJECT_SOURCE_DIR}/data/leap_seconds.txt ATTCAL_LEAP_SECONDS_TEXT)
 configure_file(leap_seconds_data.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/leap_seconds_data.hpp @ONLY)
 
-attcal_module(time SOURCES time.cpp leap_seconds.cpp DEPS attcal::core)
+attcal_module(time SOURCES time.cpp leap_seconds.cpp DEPS attcal::core PRIVATE_DEPS fmt::fmt)
 target_include_directories(attcal_time PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

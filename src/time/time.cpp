@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "attcal/time/time.hpp"
 
+#include <fmt/compile.h>
+
 #include <cassert>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 
 namespace attcal {
 namespace {
@@ -98,14 +99,12 @@ std::string format_iso(const Time& t, int decimals) {
   const Time r(rounded, t.scale());
   const CalendarTime c = r.calendar();
   const std::int64_t frac = r.ns_of_day() % Time::kNsPerSecond / unit;
+  // Formatted with a format compiled in (no parsing per call): a long table prints a time a row.
   char buf[64];
-  int n = std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d", c.year, c.month, c.day,
-                        c.hour, c.minute, static_cast<int>(c.second));
-  if (decimals > 0) {
-    std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ".%0*lld", decimals,
-                  static_cast<long long>(frac));
-  }
-  return buf;
+  char* end = fmt::format_to(buf, FMT_COMPILE("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}"), c.year, c.month, c.day, c.hour,
+                             c.minute, static_cast<int>(c.second));
+  if (decimals > 0) end = fmt::format_to(end, FMT_COMPILE(".{:0{}}"), frac, decimals);
+  return std::string(buf, end);
 }
 
 bool parse_iso(std::string_view s, TimeScale scale, Time& out) {
