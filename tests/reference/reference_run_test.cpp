@@ -269,7 +269,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Pair{"skq_gyro1_vs_seapath", Kind::gyro, Kind::seapath, {0}},
                       Pair{"skq_gyro2_vs_seapath", Kind::gyro, Kind::seapath, {0}},
                       Pair{"skq_gyro2_vs_gyro1", Kind::gyro, Kind::gyro, {0}}),
-    [](const ::testing::TestParamInfo<Pair>& info) { return std::string(info.param.survey); });
+    [](const ::testing::TestParamInfo<Pair>& pair) { return std::string(pair.param.survey); });
 
 // Time sources that lie are reported with the run: the Trimble's 1024-week-early dates on the
 // Palmer, the C-Nav's midnight ZDA with the day before on the Sikuliaq.

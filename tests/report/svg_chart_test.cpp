@@ -126,9 +126,10 @@ TEST(TrialFigures, FourChartsNamedAsTheReportLinksThem) {
   // ahead; pitch and roll small sinusoids.
   std::vector<calibration::EpochDifference> d(200);
   for (std::size_t i = 0; i < d.size(); ++i) {
-    const double h = 350.0 + 0.1 * static_cast<double>(i);
-    d[i].time = Time(0, TimeScale::gpst).plus_seconds(static_cast<double>(i));
-    d[i].gnss = {deg_to_rad(std::fmod(h, 360.0)), deg_to_rad(std::sin(0.1 * i)), deg_to_rad(2.0 * std::cos(0.1 * i))};
+    const double x = static_cast<double>(i);
+    const double h = 350.0 + 0.1 * x;
+    d[i].time = Time(0, TimeScale::gpst).plus_seconds(x);
+    d[i].gnss = {deg_to_rad(std::fmod(h, 360.0)), deg_to_rad(std::sin(0.1 * x)), deg_to_rad(2.0 * std::cos(0.1 * x))};
     d[i].sensor.heading_rad = deg_to_rad(std::fmod(h + 0.3, 360.0));
     d[i].sensor.pitch_rad = d[i].gnss.pitch_rad;
     d[i].sensor.roll_rad = d[i].gnss.roll_rad;
