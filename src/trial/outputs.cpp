@@ -200,14 +200,14 @@ void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const st
                          const report::ReportAssets& assets) {
   // summary.json first: it makes the folder the two threads then write into.
   write_output_file(dir, "summary.json", trial_summary(run, survey).dump(2) + "\n");
-  // Two threads: comparison.csv and report.html on one, the rest on the other.
+  // Two threads: report.html (the longest to build) on one, the rest on the other.
   std::future<void> second = std::async(std::launch::async, [&] {
-    write_output_file(dir, "comparison.csv",
-                      [&](const report::TextSink& write) { report::write_comparison_csv(run.differences, write); });
     write_output_file(dir, "report.html", trial_report_html(run, survey, assets));
   });
   write_output_file(dir, "attitude.csv",
                     [&](const report::TextSink& write) { report::write_attitude_csv(run.attitude.epochs, write); });
+  write_output_file(dir, "comparison.csv",
+                    [&](const report::TextSink& write) { report::write_comparison_csv(run.differences, write); });
   write_output_file(dir, "report.md", trial_report_markdown(run, survey));
   const std::string figures = (std::filesystem::path(dir) / kFiguresDir).string();
   for (const report::Figure& f : report::trial_figures(run.differences)) write_output_file(figures, f.file, f.svg);
