@@ -30,8 +30,7 @@
 ///     residuals in the sensor's own angles, r_{a,k} = x_{a,k}^sensor - angle_a(R_mis R_g,k)
 ///     (heading wrapped), weighted per angle by 1 / s_a^2 (s_a^2 the angle's residual variance,
 ///     re-estimated each iteration): the sensor's noise lives in its angles, very unequal between
-///     heading and pitch/roll. Jacobians analytic (the chain rule through the angles' atan2s,
-///     misalignment.cpp). Stops when
+///     heading and pitch/roll. Jacobians analytic (angle_jacobian below). Stops when
 ///     |delta| < 1e-12 rad or after 20 steps.
 ///  3. Covariance: the HAC (Newey-West) sandwich H^-1 S H^-1, H = sum_k J_k^T W J_k, S from
 ///     the scores g_k = J_k^T W r_k with Bartlett weights and bandwidth the largest Geyer
