@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Cost of bringing the sensor to the GNSS epochs: one interpolation (alignment.hpp: heading the
 // short way round, pitch and roll linear) per sample, and the streaming aligner fed a 33 Hz
-// sensor and 10 Hz epochs merged by time as a streamed run feeds it (items/s = sensor samples/s).
+// sensor and 10 Hz epochs merged by time as a streamed run feeds it (items/s = sensor samples/s),
+// and the cursor the diagnostics walk at other latencies (items/s = epochs/s).
 // The sensor follows a slow roll/pitch/yaw motion; stamps 30 ms apart, epochs 100 ms apart.
 
 #include <benchmark/benchmark.h>
@@ -69,6 +70,27 @@ void BM_StreamingAlignerPerSample(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kSamples);
 }
 BENCHMARK(BM_StreamingAlignerPerSample)->Unit(benchmark::kMillisecond);
+
+// The walk the diagnostics re-align with (one per latency tried): the same sensor and 10 Hz
+// epochs, items/s = epochs/s.
+void BM_AlignmentCursorPerEpoch(benchmark::State& state) {
+  const std::vector<attitude::AttitudeSample> s = sensor();
+  std::vector<Time> epochs;
+  for (Time t(s.front().time.ns() + 5'000'000, TimeScale::gpst); earlier(t, s.back().time);
+       t = Time(t.ns() + kEpochStepNs, TimeScale::gpst)) {
+    epochs.push_back(t);
+  }
+  double sink = 0.0;
+  for (auto _ : state) {
+    AlignmentCursor cursor(s, AlignOptions{});
+    for (const Time& t : epochs) {
+      if (const std::optional<AlignedSample> a = cursor.at(t)) sink += a->pitch_rad;
+    }
+  }
+  benchmark::DoNotOptimize(sink);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(epochs.size()));
+}
+BENCHMARK(BM_AlignmentCursorPerEpoch)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace attcal::calibration
