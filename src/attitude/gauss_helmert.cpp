@@ -257,4 +257,13 @@ ConditionLinearization linearize_conditions(const PaperAngles& angles, const Eig
   return lin;
 }
 
+Eigen::MatrixXd misclosure_covariance(const Eigen::Matrix3d& r, const Eigen::MatrixXd& cov_ll_m2,
+                                      const Eigen::MatrixXd& cov_bf_m2) {
+  assert(cov_ll_m2.rows() == cov_bf_m2.rows() && cov_ll_m2.rows() % 3 == 0);
+  Eigen::MatrixXd m(cov_ll_m2.rows(), cov_ll_m2.rows());
+  fill_m(r, cov_ll_m2, cov_bf_m2, &m);
+  m.triangularView<Eigen::StrictlyUpper>() = m.transpose();
+  return m;
+}
+
 }  // namespace attcal::attitude

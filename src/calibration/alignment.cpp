@@ -19,6 +19,24 @@ AlignedSample take(const attitude::AttitudeSample& s, const Time& t) {
   return {t, wrap_two_pi(s.heading_rad), s.pitch_rad, s.roll_rad};
 }
 
+// The options, once checked (InputError when invalid).
+const AlignOptions& valid(const AlignOptions& options) {
+  std::string why;
+  if (!options.is_valid(&why)) throw InputError("alignment options: " + why);
+  return options;
+}
+
+// Two consecutive samples at a_ns and b_ns too far apart to interpolate between: in nanoseconds,
+// so that a gap of exactly max_gap_s (0.2 s = 200000000 ns) is within it.
+bool gap_exceeds_limit(const AlignOptions& options, std::int64_t a_ns, std::int64_t b_ns) {
+  return static_cast<double>(b_ns - a_ns) > options.max_gap_s * 1e9;
+}
+
+[[noreturn]] void throw_mixed_scales(TimeScale first, TimeScale other) {
+  throw std::invalid_argument("alignment: sensor and GNSS times on different scales (" + std::string(to_string(first)) +
+                              " and " + std::string(to_string(other)) + "): convert the sensor's stamps first");
+}
+
 }  // namespace
 
 bool AlignOptions::is_valid(std::string* why) const {
@@ -40,24 +58,14 @@ AlignedSample interpolate(const attitude::AttitudeSample& a, const attitude::Att
           lerp(a.pitch_rad, b.pitch_rad, f), lerp(a.roll_rad, b.roll_rad, f)};
 }
 
-SensorAligner::SensorAligner(const AlignOptions& options) : options_(options) {
-  std::string why;
-  if (!options_.is_valid(&why)) throw InputError("alignment options: " + why);
-}
+SensorAligner::SensorAligner(const AlignOptions& options) : options_(valid(options)) {}
 
 void SensorAligner::check_scale(const Time& t) {
   if (!scale_) {
     scale_ = t.scale();
   } else if (*scale_ != t.scale()) {
-    throw std::invalid_argument("alignment: sensor and GNSS times on different scales (" +
-                                std::string(to_string(*scale_)) + " and " + std::string(to_string(t.scale())) +
-                                "): convert the sensor's stamps first");
+    throw_mixed_scales(*scale_, t.scale());
   }
-}
-
-bool SensorAligner::gap_exceeds_limit(const Time& a, const Time& b) const {
-  // In nanoseconds, so that a gap of exactly max_gap_s (0.2 s = 200000000 ns) is within it.
-  return static_cast<double>(b.ns() - a.ns()) > options_.max_gap_s * 1e9;
 }
 
 void SensorAligner::reject(std::size_t index, std::string_view reason) {
@@ -92,7 +100,7 @@ void SensorAligner::resolve(std::size_t index, const Time& t) {
                                 " added after the sensor stream moved past it: add epochs earlier");
   } else if (t == previous_->time) {
     result_.at_epoch[index] = take(*previous_, t);
-  } else if (gap_exceeds_limit(previous_->time, latest_->time)) {
+  } else if (gap_exceeds_limit(options_, previous_->time.ns(), latest_->time.ns())) {
     reject(index, kSensorGap);
   } else {
     result_.at_epoch[index] = interpolate(*previous_, *latest_, t);
@@ -127,11 +135,9 @@ Alignment SensorAligner::finish() {
 }
 
 AlignmentCursor::AlignmentCursor(std::span<const attitude::AttitudeSample> sensor, const AlignOptions& options)
-    : sensor_(sensor), options_(options) {
-  std::string why;
-  if (!options_.is_valid(&why)) throw InputError("alignment options: " + why);
-  shift_ns_ = std::llround(-options_.latency_s * 1e9);  // as Time::plus_seconds(-latency_s)
-}
+    : sensor_(sensor),
+      options_(valid(options)),
+      shift_ns_(std::llround(-options.latency_s * 1e9)) {}  // as Time::plus_seconds(-latency_s)
 
 std::size_t AlignmentCursor::next_kept(std::size_t i) const {
   std::size_t j = i + 1;
@@ -151,10 +157,10 @@ std::optional<AlignedSample> AlignmentCursor::at(const Time& t, std::string_view
   if (after_ == sensor_.size()) return fail(kOutsideSensorSpan);
   if (shifted_ns(after_) == t.ns()) return take(sensor_[after_], t);
   if (before_ == kNone) return fail(kOutsideSensorSpan);
+  if (gap_exceeds_limit(options_, shifted_ns(before_), shifted_ns(after_))) return fail(kSensorGap);
   attitude::AttitudeSample a = sensor_[before_], b = sensor_[after_];
   a.time = Time(shifted_ns(before_), a.time.scale());
   b.time = Time(shifted_ns(after_), b.time.scale());
-  if (static_cast<double>(b.time.ns() - a.time.ns()) > options_.max_gap_s * 1e9) return fail(kSensorGap);
   return interpolate(a, b, t);
 }
 
@@ -166,10 +172,7 @@ Alignment align(std::span<const Time> gnss_epochs, std::span<const attitude::Att
                           : !sensor.empty()    ? sensor.front().time.scale()
                                                : TimeScale::gpst;
   const auto check_scale = [scale](const Time& t) {
-    if (t.scale() == scale) return;
-    throw std::invalid_argument("alignment: sensor and GNSS times on different scales (" +
-                                std::string(to_string(scale)) + " and " + std::string(to_string(t.scale())) +
-                                "): convert the sensor's stamps first");
+    if (t.scale() != scale) throw_mixed_scales(scale, t.scale());
   };
   Alignment out;
   std::optional<std::int64_t> last_kept_ns;

@@ -50,21 +50,13 @@ AngleUncertainty correction_uncertainty(std::span<const double> d, std::span<con
 
 namespace {
 
-// J = N^-1 A^T M^-1 with the sizes fixed for K baselines (Eigen::Dynamic: any). The condition
-// f = R l_i - b_i has B = [diag(R, ..., R), -I] (eq. 13) and the l's and b's are uncorrelated,
-// so M = B C B^T = diag(R) C_ll diag(R)^T + C_bf, formed by 3 x 3 blocks.
+// J = N^-1 A^T M^-1 with the sizes fixed for K baselines (Eigen::Dynamic: any); M =
+// B C B^T as the adjustment forms it (misclosure_covariance), R read from B = [diag(R), -I].
 template <int K>
 Eigen::MatrixXd sensitivity(const attitude::EpochObservations& obs, const attitude::ConditionLinearization& lin) {
   constexpr int kRows = K == Eigen::Dynamic ? Eigen::Dynamic : 3 * K;
-  const Eigen::Index k = obs.baselines();
-  const Eigen::Matrix3d r = lin.b.topLeftCorner<3, 3>();
-  Eigen::Matrix<double, kRows, kRows> mm(3 * k, 3 * k);
-  for (Eigen::Index i = 0; i < k; ++i) {
-    for (Eigen::Index j = 0; j < k; ++j) {
-      mm.template block<3, 3>(3 * i, 3 * j) = r * obs.cov_ll_m2.block<3, 3>(3 * i, 3 * j) * r.transpose() +
-                                              obs.cov_bf_m2.block<3, 3>(3 * i, 3 * j);
-    }
-  }
+  const Eigen::Matrix<double, kRows, kRows> mm =
+      attitude::misclosure_covariance(lin.b.topLeftCorner<3, 3>(), obs.cov_ll_m2, obs.cov_bf_m2);
   const Eigen::Matrix<double, kRows, 3> a = lin.a;
   const Eigen::LLT<Eigen::Matrix<double, kRows, kRows>> llt(mm);
   const Eigen::Matrix<double, kRows, 3> m_inv_a = llt.solve(a);  // M^-1 A

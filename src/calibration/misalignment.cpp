@@ -74,11 +74,10 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
                                            std::span<const std::int64_t> grid_index) {
   MisalignmentEstimate est;
   // An epoch used: R_g as a unit quaternion (a third of the matrix's memory, the matrix formed
-  // where it is used), and the epoch's place in the inputs and on the grid.
+  // where it is used), and the epoch's place in the inputs; its grid index is in `index`.
   struct Epoch {
     Eigen::Quaterniond q_g;
     std::size_t k;
-    std::int64_t index;
     Eigen::Matrix3d r_g() const { return q_g.toRotationMatrix(); }
   };
   // The sensor's angles at an epoch.
@@ -90,12 +89,15 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     return sensor[k] && !std::isnan(sensor[k]->pitch_rad) && !std::isnan(sensor[k]->roll_rad);
   };
   std::vector<Epoch> epochs;
+  std::vector<std::int64_t> index;
   std::size_t usable_epochs = 0;
   for (std::size_t k = 0; k < gnss.size(); ++k) usable_epochs += usable(k) ? 1 : 0;
-  epochs.reserve(usable_epochs);  // exactly: the largest vector here, never grown by doubling
+  epochs.reserve(usable_epochs);  // exactly: the largest vectors here, never grown by doubling
+  index.reserve(usable_epochs);
   for (std::size_t k = 0; k < gnss.size(); ++k) {
     if (!usable(k)) continue;
-    epochs.push_back({attitude::quaternion_ll_to_bf(attitude::to_paper(gnss[k])), k, grid_index[k]});
+    epochs.push_back({attitude::quaternion_ll_to_bf(attitude::to_paper(gnss[k])), k});
+    index.push_back(grid_index[k]);
   }
   est.epochs = epochs.size();
   if (epochs.size() < kMinEpochs) {
@@ -184,8 +186,6 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   std::vector<Eigen::Matrix3d>().swap(jac);
 
   // 3. HAC sandwich.
-  std::vector<std::int64_t> index(n);
-  for (std::size_t k = 0; k < n; ++k) index[k] = epochs[k].index;
   // The three components' truncation lags, one thread each where there are threads.
   std::size_t lags[3] = {};
   detail::parallel_ranges(3, [&](std::size_t begin, std::size_t end) {

@@ -43,12 +43,21 @@ io::SensorReadOptions sensor_read_options(const io::SensorSection& s) {
   return o;
 }
 
+namespace {
+
+// `use` can be the antennas solved epoch `e` was adjusted with: as many, antenna 1 first.
+bool as_adjusted(const std::vector<std::size_t>& use, const attitude::EpochAttitude& e) {
+  return use.size() == static_cast<std::size_t>(e.antennas) && !use.empty() && use.front() == 0;
+}
+
+}  // namespace
+
 namespace detail {
 
 Eigen::MatrixXd epoch_survey_sensitivity(const AdjustedObservations& adjusted, const attitude::EpochAttitude& e,
                                          std::size_t antennas) {
   const std::vector<std::size_t>& use = adjusted.antennas;
-  if (use.size() != static_cast<std::size_t>(e.antennas) || use.empty() || use.front() != 0) return {};
+  if (!as_adjusted(use, e)) return {};
   const Eigen::MatrixXd j = calibration::survey_sensitivity(adjusted.observations, attitude::to_paper(e.attitude));
   Eigen::MatrixXd full = Eigen::MatrixXd::Zero(3, static_cast<Eigen::Index>(3 * (antennas - 1)));
   for (std::size_t p = 1; p < use.size(); ++p) {
@@ -67,10 +76,7 @@ Eigen::MatrixXd epoch_survey_sensitivity(const GnssEpoch& g, const attitude::Epo
     if (!e.excluded_antenna.empty() && geometry.names[a] == e.excluded_antenna) continue;
     adjusted.antennas.push_back(a);
   }
-  if (adjusted.antennas.size() != static_cast<std::size_t>(e.antennas) || adjusted.antennas.empty() ||
-      adjusted.antennas.front() != 0) {
-    return {};
-  }
+  if (!as_adjusted(adjusted.antennas, e)) return {};
   adjusted.observations = epoch_observations(g, adjusted.antennas, geometry, solve.covariance);
   return epoch_survey_sensitivity(adjusted, e, geometry.bf_m.size());
 }

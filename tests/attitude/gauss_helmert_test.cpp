@@ -71,6 +71,35 @@ TEST(GaussHelmertLinearization, JacobiansMatchCentralDifferences) {
   }
 }
 
+TEST(GaussHelmertLinearization, MisclosureCovarianceIsBCBTransposed) {
+  // Against the dense product B C B^T with B from linearize_conditions (itself checked against
+  // central differences above) and C = diag(C_ll, C_bf), both fully correlated and anisotropic.
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g;
+  for (int trial = 0; trial < 10; ++trial) {
+    const int baselines = 2 + trial % 2;
+    const Eigen::Index m = 3 * baselines;
+    const Eigen::Vector3d x(3.0 * g(rng), 0.5 * g(rng), 2.0 * g(rng));
+    const Eigen::Matrix3Xd bf = table1_bf(baselines + 1);
+    const Eigen::Matrix3Xd ll = rotation_ll_to_bf(PaperAngles::from_vector(x)).transpose() * bf;
+    auto spd = [&](Eigen::Index size, double scale_m2) {
+      Eigen::MatrixXd f(size, size);
+      for (Eigen::Index i = 0; i < f.size(); ++i) f.data()[i] = g(rng);
+      return Eigen::MatrixXd(scale_m2 * (f * f.transpose() + Eigen::MatrixXd::Identity(size, size)));
+    };
+    const Eigen::MatrixXd cov_ll = spd(m, 1e-5), cov_bf = spd(m, 4e-6);
+    const ConditionLinearization lin = linearize_conditions(PaperAngles::from_vector(x), ll, bf);
+    Eigen::MatrixXd c = Eigen::MatrixXd::Zero(2 * m, 2 * m);
+    c.topLeftCorner(m, m) = cov_ll;
+    c.bottomRightCorner(m, m) = cov_bf;
+    const Eigen::MatrixXd dense = lin.b * c * lin.b.transpose();
+    const Eigen::MatrixXd blocks = misclosure_covariance(rotation_ll_to_bf(PaperAngles::from_vector(x)), cov_ll, cov_bf);
+    // Entries ~ 1e-4 m^2 from sums of ~ 20 products: rounding ~ 1e-19; 1e-17 bounds it.
+    EXPECT_LT((blocks - dense).cwiseAbs().maxCoeff(), 1e-17) << "trial " << trial;
+    EXPECT_EQ(blocks, blocks.transpose());
+  }
+}
+
 struct BruteForceCase {
   int antennas;
   PaperAngles truth;

@@ -178,4 +178,10 @@ struct ConditionLinearization {
 ConditionLinearization linearize_conditions(const PaperAngles& angles, const Eigen::Matrix3Xd& ll_m,
                                             const Eigen::Matrix3Xd& bf_m);
 
+/// M = B C B^T (eq. 16), the covariance of the misclosures, m^2, 3(n-1) square: with
+/// B = [diag(R, ..., R), -I] and the l's uncorrelated with the b's, M_ij = R C_ll,ij R^T + C_bf,ij,
+/// formed by 3 x 3 blocks as the adjustment forms it. r: R(x) of eq. 2 (LL to BF).
+Eigen::MatrixXd misclosure_covariance(const Eigen::Matrix3d& r, const Eigen::MatrixXd& cov_ll_m2,
+                                      const Eigen::MatrixXd& cov_bf_m2);
+
 }  // namespace attcal::attitude

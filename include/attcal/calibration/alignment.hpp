@@ -143,7 +143,6 @@ class SensorAligner {
   // Aligns an epoch at or before the latest sample from the current bracket.
   void resolve(std::size_t index, const Time& t);
   void reject(std::size_t index, std::string_view reason);
-  bool gap_exceeds_limit(const Time& a, const Time& b) const;
 
   AlignOptions options_;
   std::optional<TimeScale> scale_;
