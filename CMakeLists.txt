@@ -27,6 +27,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 include(AttcalGeographicLib)
+include(AttcalAllocator)
 
 add_subdirectory(src)
 add_subdirectory(apps/attcal)

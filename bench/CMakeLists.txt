@@ -16,7 +16,7 @@ attcal_benchmark(alignment_bench SOURCES alignment_bench.cpp LIBS attcal::calibr
 attcal_benchmark(diagnostics_bench SOURCES diagnostics_bench.cpp LIBS attcal::calibration)
 # Not a Google Benchmark: the phases of one streamed field check (bench/README.md).
 add_executable(trial_phases trial_phases.cpp)
-target_link_libraries(trial_phases PRIVATE attcal_build_flags attcal::trial)
+target_link_libraries(trial_phases PRIVATE attcal_build_flags attcal_allocator attcal::trial)
 target_compile_definitions(trial_phases PRIVATE ATTCAL_REPORT_ASSETS_DIR="${PROJECT_BINARY_DIR}/apps/share/attcal/report")
 add_dependencies(trial_phases attcal_report_assets)
 attcal_benchmark(gnss_bench SOURCES gnss_bench.cpp LIBS attcal::gnss)

@@ -10,6 +10,7 @@ packages=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   pkg-config dpkg-dev file
+  libgoogle-perftools-dev  # tcmalloc, the attcal executable's allocator (cmake/AttcalAllocator.cmake)
   rtklib  # rnx2rtkp: the peer solutions the gnss tests compare against
   chromium
   python3-numpy python3-pymap3d  # bench/numpy_peer.py: the NumPy peer of bench/e2e.sh (not part of make test)

@@ -6,7 +6,7 @@ target_link_libraries(attcal PRIVATE attcal::plan)
 target_sources(attcal PRIVATE gnss_info_command.cpp spp_command.cpp)
 target_sources(attcal PRIVATE baselines_command.cpp)
 target_link_libraries(attcal PRIVATE attcal::gnss)
-target_link_libraries(attcal PRIVATE attcal::trial attcal::sim attcal::io CLI11::CLI11 attcal_build_flags)
+target_link_libraries(attcal PRIVATE attcal::trial attcal::sim attcal::io CLI11::CLI11 attcal_build_flags attcal_allocator)
 install(TARGETS attcal RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
 # The build tree mirrors the installed layout for the data the executable reads (data_dir.hpp):
