@@ -4,17 +4,36 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <complex>
 #include <limits>
+
+#include <unsupported/Eigen/FFT>
 
 namespace attcal::calibration {
 namespace {
 
-// The lag sums g(k) = sum over grid pairs (i, i + k) both present of d_i d_{i+k}, d = x - mean,
-// kBatch consecutive lags per pass over the present values: each lag's sum adds the same products
-// in the same order (ascending i) as a pass of its own would, so the sums are exactly those. The
-// values are laid out densely on their grid span with zeros in the holes: a product with a hole
-// adds +-0 and leaves the sum as it was, so the inner loop over the batch's lags needs no test and
-// the compiler vectorises it; the holes are never visited as the first value of a pair.
+// The lag sums g(k) = sum over grid pairs (i, i + k) both present of d_i d_{i+k}, d = x - mean.
+// The values are laid out densely on their grid span with zeros in the holes: a product with a
+// hole adds +-0, so g(k) = sum_i z_i z_{i+k} over the whole span, and lags are asked for in
+// increasing order (Geyer's sequence, the HAC sum) and filled a range at a time.
+//
+// Direct: kBatch consecutive lags per pass over the present values. Each lag's sum adds the same
+// products in the same order (ascending i) as a pass of its own would; the inner loop over the
+// batch's lags needs no test and the compiler vectorises it.
+//
+// FFT (from lag kFftFrom on, for values that fill enough of their span): the K = kFftLags lags
+// of chunk q, qK to qK + K - 1, at a time. The span is cut into blocks a_b of K values, each with
+// its spectrum A_b = FFT of a_b zero-padded to N = 2K. The 2K values c that start qK after a_b's
+// first are a_{b+q} followed by a_{b+q+1}, so FFT c = A_{b+q} + (-1)^j A_{b+q+1} (a shift by
+// N / 2 turns the sign of every odd bin). The circular cross-correlation
+// IFFT(conj(A_b) FFT c)_m = sum_j a_b,j c_{j+m} has no wrap-around for m < K (j + m < 2K): it is
+// block b's share of g(qK + m). The inverse transform is linear, so the blocks' products are
+// summed bin by bin and transformed back once: a chunk costs one forward FFT of N points per
+// block, and keeps the last q + 2 spectra. On dense values a chunk takes about as long as three
+// direct batches (diagnostics_bench): from lag 32 on, a series whose Geyer sequence runs to the
+// 500-900 lags of a sea trial's differences costs a fifth of the direct sums. The sums differ from the
+// direct ones by rounding, about eps log2(N) relative to g(0) (Oppenheim and Schafer 2010,
+// "Discrete-time signal processing", sec. 9.7).
 class LagSums {
  public:
   LagSums(std::span<const double> x, std::span<const std::int64_t> index, double mean) : index_(index) {
@@ -25,10 +44,20 @@ class LagSums {
       assert(i == 0 || index[i] > index[i - 1]);
       z_[offset(i)] = x[i] - mean;
     }
+    // A chunk costs about as much per grid step of the span as 45 direct lags per value: for the
+    // 500-900 lags of a sea trial's series the FFT wins once the values fill a tenth to a
+    // twentieth of their span; an eighth, to be clear of it.
+    by_fft_ = x.size() * kDenseFraction >= z_.size();
   }
 
   double operator()(std::size_t lag) {
-    if (!filled_ || lag < first_ || lag >= first_ + kBatch) fill(lag);
+    if (sums_.empty() || lag < first_ || lag >= first_ + sums_.size()) {
+      if (lag >= kFftFrom && by_fft_) {
+        fill_fft(lag);
+      } else {
+        fill_direct(lag);
+      }
+    }
     return sums_[lag - first_];
   }
   // Grid steps the values span (the last index - the first + 1).
@@ -36,10 +65,13 @@ class LagSums {
 
  private:
   static constexpr std::size_t kBatch = 16;
+  static constexpr std::size_t kFftFrom = 32;
+  static constexpr std::size_t kFftLags = 1024;
+  static constexpr std::size_t kDenseFraction = 8;
 
   std::size_t offset(std::size_t i) const { return static_cast<std::size_t>(index_[i] - index_.front()); }
 
-  void fill(std::size_t k0) {
+  void fill_direct(std::size_t k0) {
     double s[kBatch] = {};
     const std::size_t n = z_.size();
     const double* z = z_.data();
@@ -54,16 +86,57 @@ class LagSums {
         for (std::size_t l = 0; l < n - i - k0; ++l) s[l] += a * b[l];
       }
     }
-    std::copy(s, s + kBatch, sums_);
+    sums_.assign(s, s + kBatch);
     first_ = k0;
-    filled_ = true;
+  }
+
+  // Chunk q = lag / K, as above.
+  void fill_fft(std::size_t lag) {
+    constexpr std::size_t K = kFftLags, N = 2 * kFftLags, kBins = K + 1;
+    const std::size_t q = lag / K;
+    const std::size_t blocks = (z_.size() + K - 1) / K;
+    // kissfft's real transforms: the half spectrum (K + 1 bins) forward, no 1/N scaling back.
+    Eigen::FFT<double> transforms;
+    auto& fft = transforms.impl();
+    std::vector<double> block(N, 0.0);  // a_b, then K zeros
+    std::vector<std::complex<double>> ring((q + 2) * kBins);  // A_b ... A_{b+q+1}
+    std::vector<std::complex<double>> sum(kBins, 0.0);
+    std::size_t computed = 0;  // spectra A_0 .. A_{computed - 1} done
+    const auto spectrum = [&](std::size_t b) -> const std::complex<double>* {
+      std::complex<double>* a = ring.data() + (b % (q + 2)) * kBins;
+      for (; computed <= b; ++computed) {
+        std::complex<double>* to = ring.data() + (computed % (q + 2)) * kBins;
+        if (computed >= blocks) {
+          std::fill(to, to + kBins, 0.0);
+          continue;
+        }
+        const auto from = z_.begin() + static_cast<std::ptrdiff_t>(computed * K);
+        const auto count = static_cast<std::ptrdiff_t>(std::min(K, z_.size() - computed * K));
+        std::fill(std::copy(from, from + count, block.begin()), block.begin() + K, 0.0);
+        fft.fwd(to, block.data(), static_cast<int>(N));
+      }
+      return a;
+    };
+    for (std::size_t b = 0; b + q < blocks; ++b) {
+      const std::complex<double>* far = spectrum(b + q + 1);
+      const std::complex<double>* near = spectrum(b + q);
+      const std::complex<double>* own = spectrum(b);
+      for (std::size_t j = 0; j < kBins; ++j) {
+        sum[j] += std::conj(own[j]) * (j % 2 == 0 ? near[j] + far[j] : near[j] - far[j]);
+      }
+    }
+    std::vector<double> r(N);
+    fft.inv(r.data(), sum.data(), static_cast<int>(N));
+    sums_.resize(K);
+    for (std::size_t m = 0; m < K; ++m) sums_[m] = r[m] / static_cast<double>(N);  // the unscaled inverse's N
+    first_ = q * K;
   }
 
   std::span<const std::int64_t> index_;
   std::vector<double> z_;  // x - mean on the grid, 0 in the holes
-  bool filled_ = false;
-  std::size_t first_ = 0;  // lag of sums_[0]
-  double sums_[kBatch] = {};
+  bool by_fft_ = false;
+  std::size_t first_ = 0;     // lag of sums_[0]
+  std::vector<double> sums_;  // g(first_), g(first_ + 1), ...
 };
 
 double mean_of(std::span<const double> x) {

@@ -96,5 +96,73 @@ TEST(HacVariance, OfWhiteTermsIsTheirSumOfSquaresAndOfConstantTermsGrowsWithTheB
   EXPECT_DOUBLE_EQ(hac_variance(same, index, 1), 4.0 + 2.0 * 0.5 * 3.0);
 }
 
+// The lag sums by brute force over the pairs, in long double (64-bit significand: its rounding is
+// 2^11 times finer than the double sums it checks).
+struct PairSums {
+  std::vector<long double> g;  // g(0..max_lag)
+};
+PairSums brute_force_pair_sums(const std::vector<double>& x, const std::vector<std::int64_t>& index, double mean,
+                               std::size_t max_lag) {
+  PairSums p;
+  p.g.assign(max_lag + 1, 0.0L);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    for (std::size_t j = i; j < x.size() && static_cast<std::size_t>(index[j] - index[i]) <= max_lag; ++j) {
+      p.g[static_cast<std::size_t>(index[j] - index[i])] +=
+          (static_cast<long double>(x[i]) - mean) * (static_cast<long double>(x[j]) - mean);
+    }
+  }
+  return p;
+}
+
+// An AR(1) series on 6000 grid steps with a tenth of them missing at random.
+struct GappedSeries {
+  std::vector<double> x;
+  std::vector<std::int64_t> index;
+};
+GappedSeries gapped_ar1(std::size_t n, double phi, unsigned seed) {
+  const std::vector<double> full = ar1(n, phi, seed);
+  std::mt19937_64 rng(seed + 1);
+  std::bernoulli_distribution missing(0.1);
+  GappedSeries s;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (missing(rng)) continue;
+    s.x.push_back(full[k]);
+    s.index.push_back(static_cast<std::int64_t>(k));
+  }
+  return s;
+}
+
+TEST(Autocorrelation, MatchesTheBruteForcePairSumsAtEveryLagDirectAndByFft) {
+  // Lags 1-63 are summed directly, from 64 on by FFT in chunks of 1024 (64-1087, 1088-2111,
+  // 2112-3135): 2600 lags cross both chunk boundaries and the end of the span's last block.
+  const GappedSeries s = gapped_ar1(6000, 0.9, 5);
+  const std::size_t max_lag = 2600;
+  const std::vector<double> rho = autocorrelation(s.x, s.index, max_lag);
+  double mean = 0.0;
+  for (double v : s.x) mean += v;
+  mean /= static_cast<double>(s.x.size());
+  const PairSums p = brute_force_pair_sums(s.x, s.index, mean, max_lag);
+  // Relative to g(0): the direct sums' rounding is at most n eps = 6e-13 (|sum d_i d_{i+k}| <=
+  // g(0)), the FFT's about eps log2(2048) per block, 2.4e-15 over the 6 blocks.
+  for (std::size_t k = 0; k <= max_lag; ++k) {
+    ASSERT_NEAR(rho[k], static_cast<double>(p.g[k] / p.g[0]), 1e-12) << "lag " << k;
+  }
+}
+
+TEST(HacVariance, MatchesTheBruteForceBartlettSumPastTheFftsFirstLag) {
+  const GappedSeries s = gapped_ar1(6000, 0.95, 9);
+  const std::size_t bandwidth = 1500;
+  const PairSums p = brute_force_pair_sums(s.x, s.index, 0.0, bandwidth);
+  long double expected = p.g[0];
+  long double scale = p.g[0];  // what the rounding is relative to: g(0) per lag
+  for (std::size_t k = 1; k <= bandwidth; ++k) {
+    const long double w = 1.0L - static_cast<long double>(k) / static_cast<long double>(bandwidth + 1);
+    expected += 2.0L * w * p.g[k];
+    scale += 2.0L * w * p.g[0];
+  }
+  EXPECT_NEAR(hac_variance(s.x, s.index, bandwidth), static_cast<double>(expected),
+              1e-12 * static_cast<double>(scale));
+}
+
 }  // namespace
 }  // namespace attcal::calibration

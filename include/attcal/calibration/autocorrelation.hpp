@@ -28,6 +28,11 @@
 /// truncation lag is 2M - 1. n_eff is clamped to [1, n]: a series is never credited with more
 /// independent samples than it has values.
 ///
+/// Sums. The lag sums are formed directly up to lag 31, and beyond it, for values that fill an
+/// eighth of their grid span or more, by FFT in chunks of 1024 lags (overlap-save): the same
+/// sums to rounding (about 1e-15 of c_0), at O(log 1024) work per value and chunk instead of
+/// O(1024).
+///
 /// HAC variance (Newey and West 1987, Econometrica 55(3), eq. 2): for an estimator that is a sum
 /// of per-epoch terms psi_i (its influence), Var = sum_{|k| <= L} (1 - |k| / (L + 1)) G_k with
 /// G_k = sum_i psi_i psi_{i+k} (pairs on the grid, as above), Bartlett weights and bandwidth L
