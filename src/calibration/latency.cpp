@@ -41,54 +41,77 @@ AngleSums angle_sums(std::span<const Eigen::Vector3d> difference, std::span<cons
   return s;
 }
 
-// Pooled pitch/roll correlation of sensor and GNSS with the sensor aligned at `options`, walked
-// twice (the means, then the centred sums) without keeping the alignment.
-double pooled_correlation(const GnssSeries& series, std::span<const attitude::AttitudeSample> sensor,
-                          const AlignOptions& options) {
+// Pooled pitch/roll correlation of sensor and GNSS with the sensor aligned at each of `at`,
+// walked twice (the means, then the centred sums) without keeping the alignments. Every epoch
+// is aligned at all of `at` before the next, so that the samples near it, which each of the
+// shifted alignments reads, come from memory once per walk instead of once per shift; each
+// shift's sums add the same terms in the same order as a walk of its own.
+std::vector<double> pooled_correlations(const GnssSeries& series, std::span<const attitude::AttitudeSample> sensor,
+                                        std::span<const AlignOptions> at) {
   const auto gnss_angle = [&](std::size_t k, int a) {
     return a == 0 ? series.attitude[k].pitch_rad : series.attitude[k].roll_rad;
   };
   const auto sensor_angle = [](const AlignedSample& s, int a) { return a == 0 ? s.pitch_rad : s.roll_rad; };
-  double ms[2] = {}, mg[2] = {};
-  std::size_t n[2] = {};
-  AlignmentCursor means(sensor, options);
+  struct Sums {
+    double ms[2] = {}, mg[2] = {};
+    std::size_t n[2] = {};
+    double cov[2] = {}, vs[2] = {}, vg[2] = {};
+  };
+  std::vector<Sums> sums(at.size());
+  const auto cursors = [&] {
+    std::vector<AlignmentCursor> c;
+    c.reserve(at.size());
+    for (const AlignOptions& o : at) c.emplace_back(sensor, o);
+    return c;
+  };
+  std::vector<AlignmentCursor> means = cursors();
   for (std::size_t k = 0; k < series.size(); ++k) {
-    const std::optional<AlignedSample> s = means.at(series.time[k]);
-    for (int a = 0; s && a < 2; ++a) {
-      if (std::isnan(sensor_angle(*s, a))) continue;
-      ms[a] += sensor_angle(*s, a);
-      mg[a] += gnss_angle(k, a);
-      ++n[a];
+    for (std::size_t c = 0; c < at.size(); ++c) {
+      const std::optional<AlignedSample> s = means[c].at(series.time[k]);
+      for (int a = 0; s && a < 2; ++a) {
+        if (std::isnan(sensor_angle(*s, a))) continue;
+        sums[c].ms[a] += sensor_angle(*s, a);
+        sums[c].mg[a] += gnss_angle(k, a);
+        ++sums[c].n[a];
+      }
     }
   }
-  double cov[2] = {}, vs[2] = {}, vg[2] = {};
-  for (int a = 0; a < 2; ++a) {
-    ms[a] /= static_cast<double>(n[a]);
-    mg[a] /= static_cast<double>(n[a]);
+  for (Sums& m : sums) {
+    for (int a = 0; a < 2; ++a) {
+      m.ms[a] /= static_cast<double>(m.n[a]);
+      m.mg[a] /= static_cast<double>(m.n[a]);
+    }
   }
-  AlignmentCursor sums(sensor, options);
+  std::vector<AlignmentCursor> centred = cursors();
   for (std::size_t k = 0; k < series.size(); ++k) {
-    const std::optional<AlignedSample> s = sums.at(series.time[k]);
-    for (int a = 0; s && a < 2; ++a) {
-      if (n[a] < 3 || std::isnan(sensor_angle(*s, a))) continue;
-      const double x = sensor_angle(*s, a) - ms[a], y = gnss_angle(k, a) - mg[a];
-      cov[a] += x * y;
-      vs[a] += x * x;
-      vg[a] += y * y;
+    for (std::size_t c = 0; c < at.size(); ++c) {
+      const std::optional<AlignedSample> s = centred[c].at(series.time[k]);
+      Sums& m = sums[c];
+      for (int a = 0; s && a < 2; ++a) {
+        if (m.n[a] < 3 || std::isnan(sensor_angle(*s, a))) continue;
+        const double x = sensor_angle(*s, a) - m.ms[a], y = gnss_angle(k, a) - m.mg[a];
+        m.cov[a] += x * y;
+        m.vs[a] += x * x;
+        m.vg[a] += y * y;
+      }
     }
   }
   // Each angle enters only with at least three epochs.
-  std::size_t used = 0;
-  double c = 0.0, v_s = 0.0, v_g = 0.0;
-  for (int a = 0; a < 2; ++a) {
-    if (n[a] < 3) continue;
-    used += n[a];
-    c += cov[a];
-    v_s += vs[a];
-    v_g += vg[a];
+  std::vector<double> correlation(at.size(), LatencyFit::kNaN);
+  for (std::size_t c = 0; c < at.size(); ++c) {
+    const Sums& m = sums[c];
+    std::size_t used = 0;
+    double cov = 0.0, v_s = 0.0, v_g = 0.0;
+    for (int a = 0; a < 2; ++a) {
+      if (m.n[a] < 3) continue;
+      used += m.n[a];
+      cov += m.cov[a];
+      v_s += m.vs[a];
+      v_g += m.vg[a];
+    }
+    if (used >= 3 && v_s > 0.0 && v_g > 0.0) correlation[c] = cov / std::sqrt(v_s * v_g);
   }
-  if (used < 3 || !(v_s > 0.0) || !(v_g > 0.0)) return LatencyFit::kNaN;
-  return c / std::sqrt(v_s * v_g);
+  return correlation;
 }
 
 }  // namespace
@@ -203,16 +226,18 @@ LatencyEstimate estimate_latency(const GnssSeries& series, std::span<const attit
     est.bias_rad = fit.bias_rad;
   }
 
-  // The shifts are independent re-alignments: two at a time.
+  // The shifts are independent re-alignments: walked together, half of them on each core.
   const auto half = static_cast<int>(std::llround(options.curve_half_width_s / options.curve_step_s));
   est.curve.resize(static_cast<std::size_t>(2 * half + 1));
+  std::vector<AlignOptions> shifted(est.curve.size(), configured);
+  for (std::size_t k = 0; k < est.curve.size(); ++k) {
+    est.curve[k].lag_s = (static_cast<int>(k) - half) * options.curve_step_s;
+    shifted[k].latency_s = configured.latency_s + est.curve[k].lag_s;
+  }
   detail::parallel_ranges(est.curve.size(), [&](std::size_t begin, std::size_t end) {
-    AlignOptions shifted = configured;
-    for (std::size_t k = begin; k < end; ++k) {
-      const double s = (static_cast<int>(k) - half) * options.curve_step_s;
-      shifted.latency_s = configured.latency_s + s;
-      est.curve[k] = {s, pooled_correlation(series, sensor, shifted)};
-    }
+    const std::vector<double> r =
+        pooled_correlations(series, sensor, std::span<const AlignOptions>(shifted).subspan(begin, end - begin));
+    for (std::size_t k = begin; k < end; ++k) est.curve[k].correlation = r[k - begin];
   }, 1);
   std::size_t best = est.curve.size();
   for (std::size_t i = 0; i < est.curve.size(); ++i) {
