@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <stdexcept>
+#include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include "attcal/core/error.hpp"
@@ -16,6 +17,9 @@ namespace attcal::io {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The RINEX system letters a survey may name: GPS, GLONASS, Galileo, BeiDou, QZSS, NavIC.
+constexpr std::string_view kSystemLetters = "GRECJI";
 
 /// Reads one TOML table against its definition (survey_schema.hpp): keys it does not define,
 /// values of the wrong type, out of their range or not one of their words are errors naming the
@@ -253,7 +257,7 @@ void read_gnss(const TableReader& t, Survey& s) {
   if (const auto systems = t.string("systems")) {
     if (systems->empty()) throw InputError(s.path, t.line_of("systems"), "[gnss].systems names no system");
     for (const char c : *systems) {
-      if (std::string_view("GRECJI").find(c) == std::string_view::npos) {
+      if (kSystemLetters.find(c) == std::string_view::npos) {
         throw InputError(s.path, t.line_of("systems"),
                          "[gnss].systems: '" + std::string(1, c) + "' is not one of G R E C J I");
       }
@@ -263,11 +267,11 @@ void read_gnss(const TableReader& t, Survey& s) {
   g.signals = read_strings(t, "signals", "signal codes such as \"G1C\"");
   for (const std::string& code : g.signals) {
     // A RINEX 3 signal with its system: letter, band digit, tracking attribute ("G1C", "E5Q").
-    const bool shape = code.size() == 3 && std::string_view("GRECJI").find(code[0]) != std::string_view::npos &&
+    const bool shape = code.size() == 3 && kSystemLetters.find(code[0]) != std::string_view::npos &&
                        code[1] >= '1' && code[1] <= '9' && std::isalpha(static_cast<unsigned char>(code[2]));
     if (!shape) {
       throw InputError(s.path, t.line_of("signals"),
-                       "[gnss].signals: \"" + code + "\" is not a signal code such as \"G1C\" (system G E C J I, band, "
+                       "[gnss].signals: \"" + code + "\" is not a signal code such as \"G1C\" (system G R E C J I, band, "
                        "attribute)");
     }
   }
@@ -454,5 +458,11 @@ Survey parse_survey(std::string_view text, const std::string& path) {
 }
 
 Survey read_survey(const std::string& path) { return parse_survey(read_text_file(path), path); }
+
+std::string motion_description(bool kinematic, double static_start_s) {
+  if (!kinematic) return "static";
+  if (static_start_s > 0.0) return fmt::format("static for the first {:g} s, then kinematic", static_start_s);
+  return "kinematic";
+}
 
 }  // namespace attcal::io

@@ -185,10 +185,7 @@ std::string trial_section(const HtmlReportInput& in) {
         fmt::format("{}: carrier-phase baselines from antenna 1 in one filter ({}, elevation mask {:g}&deg;, systems {}), "
                     "LAMBDA ratio {:g}{}, {}, their joint covariance; minimum quality {}",
                     gnss_format(sv.gnss.format),
-                    !sv.gnss.kinematic               ? std::string("static")
-                    : sv.gnss.static_start_s > 0.0 ? fmt::format("static for the first {:g} s, then kinematic",
-                                                                 sv.gnss.static_start_s)
-                                                     : std::string("kinematic"),
+                    io::motion_description(sv.gnss.kinematic, sv.gnss.static_start_s),
                     sv.gnss.elevation_mask_deg,
                     escape(sv.gnss.systems), sv.gnss.ratio_threshold,
                     sv.gnss.rigid_body ? " and the rigid-body test" : "",

@@ -76,9 +76,7 @@ std::string baselines_markdown(const gnss::BaselineRun& run, const gnss::Baselin
   std::string md = "## GNSS baselines\n\n";
   md += fmt::format("Carrier-phase baselines from antenna {} ({}, {}, {}, elevation mask {:g} deg): {} epochs, {} fixed ({:.1f} %).\n\n",
                     info.names[0],
-                    !info.kinematic                ? std::string("static")
-                    : info.static_start_s > 0.0 ? fmt::format("static for the first {:g} s, then kinematic", info.static_start_s)
-                                                   : std::string("kinematic"),
+                    io::motion_description(info.kinematic, info.static_start_s),
                     info.ambiguity_mode == gnss::AmbiguityMode::fix_and_hold ? "fix-and-hold" : "continuous", info.systems,
                     info.elevation_mask_deg,
                     run.epochs.size(), t.fixed, share(t.fixed, run.epochs.size()));

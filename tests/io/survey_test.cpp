@@ -339,5 +339,13 @@ TEST(Survey, BadPlanValuesNameFileAndLine) {
   expect_error(base + sigma + "sensor_noise_arcsec = { yaw = 5 }\n", "s.toml:38: unknown key 'yaw' in [plan.sensor_noise_arcsec]");
 }
 
+TEST(MotionDescription, NamesStaticKinematicAndAStaticStart) {
+  EXPECT_EQ(motion_description(false, 0.0), "static");
+  EXPECT_EQ(motion_description(false, 600.0), "static");  // a static start means nothing without motion
+  EXPECT_EQ(motion_description(true, 0.0), "kinematic");
+  EXPECT_EQ(motion_description(true, 600.0), "static for the first 600 s, then kinematic");
+  EXPECT_EQ(motion_description(true, 0.5), "static for the first 0.5 s, then kinematic");
+}
+
 }  // namespace
 }  // namespace attcal::io

@@ -179,4 +179,8 @@ Survey read_survey(const std::string& path);
 /// Parses survey text; `path` names it in errors and anchors relative paths.
 Survey parse_survey(std::string_view text, const std::string& path);
 
+/// The [gnss] motion in the reports' words: "static", "kinematic", or "static for the first
+/// N s, then kinematic" (GnssSection::kinematic and static_start_s, seconds).
+std::string motion_description(bool kinematic, double static_start_s);
+
 }  // namespace attcal::io
