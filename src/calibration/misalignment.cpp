@@ -17,7 +17,7 @@ namespace {
 constexpr std::size_t kMinEpochs = 10;
 constexpr int kMaxIterations = 20;
 constexpr double kTolerance = 1e-12;
-constexpr std::size_t kJacobianBlock = std::size_t{1} << 16;  // epochs whose Jacobians are held at once
+constexpr std::size_t kChunk = 4096;  // epochs per partial sum: the sums do not depend on the threads
 
 Eigen::Matrix3d so3_exp(const Eigen::Vector3d& delta) {
   const double angle = delta.norm();
@@ -120,49 +120,64 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   // 2. Gauss-Newton on so(3), per-angle weights from the residuals.
   const std::size_t n = epochs.size();
   std::vector<Eigen::Vector3d> r(n);
-  Eigen::Vector3d weight = Eigen::Vector3d::Zero();
-  // The residuals at r_hat, and the weights from them.
+  // What one pass at r_hat gives: the residuals r, and per angle a the unweighted normal-equation
+  // sums over the epochs that have the angle, sum J_a^T J_a and sum J_a^T r_a (J_a row a of the
+  // epoch's Jacobian), with the count and the residuals' sum of squares. The weights are
+  // constants per angle, so H = sum_a w_a sum J_a^T J_a and g = sum_a w_a sum J_a^T r_a come
+  // after the pass, with w_a from that same pass's residuals. Partial sums per chunk of kChunk
+  // epochs, added in order.
+  struct Sums {
+    Eigen::Matrix3d jj[3] = {Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero()};
+    Eigen::Vector3d jr[3] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    Eigen::Vector3d ss = Eigen::Vector3d::Zero(), count = Eigen::Vector3d::Zero();
+  };
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<Sums> part(chunks);
   auto linearise = [&] {
-    Eigen::Vector3d ss = Eigen::Vector3d::Zero();
-    Eigen::Vector3d count = Eigen::Vector3d::Zero();
-    detail::parallel_ranges(n, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t k = begin; k < end; ++k) {
-        r[k] = residual(sensor_angles(epochs[k]),
-                        attitude::to_marine(attitude::paper_angles_from_rotation(r_hat * epochs[k].r_g())));
+    detail::parallel_ranges(chunks, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t c = begin; c < end; ++c) {
+        Sums p;
+        for (std::size_t k = c * kChunk; k < std::min(n, (c + 1) * kChunk); ++k) {
+          const Eigen::Matrix3d m = r_hat * epochs[k].r_g();
+          r[k] = residual(sensor_angles(epochs[k]), attitude::to_marine(attitude::paper_angles_from_rotation(m)));
+          const Eigen::Matrix3d j = angle_jacobian(m);
+          for (int a = 0; a < 3; ++a) {
+            if (std::isnan(r[k][a])) continue;
+            p.jj[a] += j.row(a).transpose() * j.row(a);
+            p.jr[a] += j.row(a).transpose() * r[k][a];
+            p.ss[a] += r[k][a] * r[k][a];
+            p.count[a] += 1.0;
+          }
+        }
+        part[c] = p;
       }
-    });
-    for (std::size_t k = 0; k < n; ++k) {
+    }, 1);
+    Sums t;
+    for (const Sums& p : part) {
       for (int a = 0; a < 3; ++a) {
-        if (std::isnan(r[k][a])) continue;
-        ss[a] += r[k][a] * r[k][a];
-        count[a] += 1.0;
+        t.jj[a] += p.jj[a];
+        t.jr[a] += p.jr[a];
       }
+      t.ss += p.ss;
+      t.count += p.count;
     }
-    for (int a = 0; a < 3; ++a) weight[a] = (count[a] >= 3.0 && ss[a] > 0.0) ? count[a] / ss[a] : 0.0;
+    return t;
   };
-  // take(k, J_k) for every epoch in order, the Jacobians at r_hat formed a block at a time.
-  std::vector<Eigen::Matrix3d> jac(std::min(n, kJacobianBlock));
-  auto each_jacobian = [&](const auto& take) {
-    for (std::size_t first = 0; first < n; first += jac.size()) {
-      const std::size_t count = std::min(jac.size(), n - first);
-      detail::parallel_ranges(count, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) jac[i] = angle_jacobian(r_hat * epochs[first + i].r_g());
-      });
-      for (std::size_t i = 0; i < count; ++i) take(first + i, jac[i]);
-    }
-  };
+  Eigen::Vector3d weight = Eigen::Vector3d::Zero();
   Eigen::Matrix3d h;
-  for (int it = 0; it < kMaxIterations; ++it) {
-    linearise();
+  // The weights from a pass's residuals, and H and g with them (returned).
+  auto weigh = [&](const Sums& t) {
     h.setZero();
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
-    each_jacobian([&](std::size_t k, const Eigen::Matrix3d& j) {
-      for (int a = 0; a < 3; ++a) {
-        if (std::isnan(r[k][a]) || weight[a] == 0.0) continue;
-        h += weight[a] * j.row(a).transpose() * j.row(a);
-        g += weight[a] * j.row(a).transpose() * r[k][a];
-      }
-    });
+    for (int a = 0; a < 3; ++a) {
+      weight[a] = (t.count[a] >= 3.0 && t.ss[a] > 0.0) ? t.count[a] / t.ss[a] : 0.0;
+      h += weight[a] * t.jj[a];
+      g += weight[a] * t.jr[a];
+    }
+    return g;
+  };
+  for (int it = 0; it < kMaxIterations; ++it) {
+    const Eigen::Vector3d g = weigh(linearise());
     const Eigen::FullPivLU<Eigen::Matrix3d> lu(h);
     if (!lu.isInvertible()) {
       est.why = "the rotation is not observable from these epochs (no heading and no motion?)";
@@ -173,17 +188,19 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     est.iterations = it + 1;
     if (delta.norm() < kTolerance) break;
   }
-  linearise();
-  h.setZero();
+  weigh(linearise());
+  std::vector<Sums>().swap(part);
+  // The scores g_k = J_k^T W r_k at the final r_hat and weights.
   std::vector<Eigen::Vector3d> score(n, Eigen::Vector3d::Zero());
-  each_jacobian([&](std::size_t k, const Eigen::Matrix3d& j) {
-    for (int a = 0; a < 3; ++a) {
-      if (std::isnan(r[k][a]) || weight[a] == 0.0) continue;
-      h += weight[a] * j.row(a).transpose() * j.row(a);
-      score[k] += weight[a] * j.row(a).transpose() * r[k][a];
+  detail::parallel_ranges(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const Eigen::Matrix3d j = angle_jacobian(r_hat * epochs[k].r_g());
+      for (int a = 0; a < 3; ++a) {
+        if (std::isnan(r[k][a]) || weight[a] == 0.0) continue;
+        score[k] += weight[a] * j.row(a).transpose() * r[k][a];
+      }
     }
   });
-  std::vector<Eigen::Matrix3d>().swap(jac);
 
   // 3. HAC sandwich.
   // The three components' truncation lags, one thread each where there are threads.
