@@ -16,7 +16,7 @@ namespace {
 
 constexpr std::size_t kMinEpochs = 10;
 constexpr int kMaxIterations = 20;
-constexpr double kTolerance = 1e-12;
+constexpr double kTolerance = 1e-10;
 constexpr std::size_t kChunk = 4096;  // epochs per partial sum: the sums do not depend on the threads
 
 Eigen::Matrix3d so3_exp(const Eigen::Vector3d& delta) {

@@ -31,7 +31,10 @@
 ///     (heading wrapped), weighted per angle by 1 / s_a^2 (s_a^2 the angle's residual variance,
 ///     re-estimated each iteration): the sensor's noise lives in its angles, very unequal between
 ///     heading and pitch/roll. Jacobians analytic (angle_jacobian below). Stops when
-///     |delta| < 1e-12 rad or after 20 steps.
+///     |delta| < 1e-10 rad (2e-5 arcsec, a thousandth of the smallest standard deviation a
+///     trial's thousands of epochs give) or after 20 steps. Re-estimating the weights makes the
+///     convergence linear: on a 24 h trial each step is about 0.06 of the one before, so what
+///     the last step leaves is about 0.06 of it.
 ///  3. Covariance: the HAC (Newey-West) sandwich H^-1 S H^-1, H = sum_k J_k^T W J_k, S from
 ///     the scores g_k = J_k^T W r_k with Bartlett weights and bandwidth the largest Geyer
 ///     truncation lag of the three score components (autocorrelation.hpp); mapped from delta to
