@@ -90,7 +90,7 @@ nlohmann::json page_data(const HtmlReportInput& in) {
 }
 
 std::string span_text(const DataSpan& s) {
-  if (s.count == 0 || !s.timed) {
+  if (s.count == 0) {
     return fmt::format("<td class=\"num\">{}</td><td>&ndash;</td><td>&ndash;</td><td class=\"num\">&ndash;</td>", s.count);
   }
   return fmt::format("<td class=\"num\">{}</td><td class=\"time\">{}</td><td class=\"time\">{}</td><td class=\"num\">"

@@ -14,7 +14,6 @@
 #include "attcal/core/angle.hpp"
 #include "attcal/core/error.hpp"
 #include "attcal/geodesy/geodetic.hpp"
-#include "attcal/io/position_stream.hpp"
 #include "attcal/report/attitude_csv.hpp"
 #include "attcal/report/comparison_report.hpp"
 #include "attcal/report/diagnostics_report.hpp"
@@ -22,6 +21,7 @@
 #include "attcal/report/trial_figures.hpp"
 #include "attcal/report/motion_report.hpp"
 #include "attcal/trial/accounting.hpp"
+#include "trial_steps.hpp"
 
 namespace attcal::trial {
 
@@ -110,46 +110,33 @@ std::string trial_report_markdown(const TrialRun& run, const io::Survey& survey)
 
 namespace {
 
-// Antenna 1's geodetic position at each compared epoch (its record of the epoch's time: an
-// epoch takes antenna 1's record time, epoch_assembly.hpp) and the span of its records. A
-// streamed run (trial_stream.hpp) keeps the position logs' accounting without their records:
-// antenna 1's file is then streamed once more, keeping only what the report draws.
-struct Antenna1Track {
-  std::vector<report::TrackPoint> points;  // one per compared epoch
-  std::size_t records = 0;
-  Time first, last;  // in file order
-};
-
-Antenna1Track antenna1_track(const TrialRun& run, const io::Survey& survey) {
-  Antenna1Track t;
-  t.points.resize(run.differences.size());
-  if (run.attitude.positions.empty()) return t;
+// Antenna 1's geodetic position at each compared epoch: its record of the epoch's time (an
+// epoch takes antenna 1's record time, epoch_assembly.hpp), from the records, or in a streamed
+// run (trial_stream.hpp), whose logs keep no records, from what it kept of them.
+std::vector<report::TrackPoint> antenna1_track(const TrialRun& run) {
+  std::vector<report::TrackPoint> points(run.differences.size());
+  if (const std::optional<StreamedPositions>& kept = run.attitude.streamed) {
+    // The compared epochs are some of the epochs, in the same order.
+    std::size_t e = 0;
+    for (std::size_t i = 0; i < run.differences.size(); ++i) {
+      while (e < run.attitude.epochs.size() && run.attitude.epochs[e].time != run.differences[i].time) ++e;
+      if (e == run.attitude.epochs.size()) break;
+      points[i] = {kept->antenna1_lat_lon_deg[e][0], kept->antenna1_lat_lon_deg[e][1]};
+    }
+    return points;
+  }
+  if (run.attitude.positions.empty()) return points;
   std::unordered_map<std::int64_t, std::size_t> compared;
   for (std::size_t i = 0; i < run.differences.size(); ++i) compared.emplace(run.differences[i].time.ns(), i);
-  std::vector<bool> found(t.points.size(), false);
-  auto take = [&](const io::PositionRecord& r) {
-    if (t.records++ == 0) t.first = r.time;
-    t.last = r.time;
+  std::vector<bool> found(points.size(), false);
+  for (const io::PositionRecord& r : run.attitude.positions.front().records) {
     const auto it = compared.find(r.time.ns());
-    if (it == compared.end() || found[it->second]) return;  // a duplicate in an epoch is not its record
+    if (it == compared.end() || found[it->second]) continue;  // a duplicate in an epoch is not its record
     found[it->second] = true;
-    const geodesy::Geodetic g = geodesy::geodetic_from_ecef(r.ecef_m);
-    t.points[it->second] = {rad_to_deg(g.lat_rad), rad_to_deg(g.lon_rad)};
-  };
-  const io::PositionLog& log = run.attitude.positions.front();
-  const bool records_dropped = log.records.empty() && log.data_lines > log.rejected.total();
-  if (!records_dropped || survey.antennas.empty() || survey.antennas.front().positions.empty()) {
-    for (const io::PositionRecord& r : log.records) take(r);
-    return t;
+    const Eigen::Vector2d p = detail::track_point(r);
+    points[it->second] = {p[0], p[1]};
   }
-  io::PositionStream stream(survey.antennas.front().positions, survey.gnss.format, position_read_options(survey.gnss));
-  std::vector<io::PositionRecord> block;
-  for (bool more = true; more;) {
-    block.clear();
-    more = stream.read(block);
-    for (const io::PositionRecord& r : block) take(r);
-  }
-  return t;
+  return points;
 }
 
 template <class Items, class TimeOf>
@@ -164,34 +151,41 @@ report::DataSpan data_span(std::string what, std::string file, const Items& item
 
 }  // namespace
 
+namespace detail {
+
+Eigen::Vector2d track_point(const io::PositionRecord& r) {
+  const geodesy::Geodetic g = geodesy::geodetic_from_ecef(r.ecef_m);
+  return {rad_to_deg(g.lat_rad), rad_to_deg(g.lon_rad)};
+}
+
+}  // namespace detail
+
 std::string trial_report_html(const TrialRun& run, const io::Survey& survey, const report::ReportAssets& assets) {
   const nlohmann::json summary = trial_summary(run, survey);
-  const Antenna1Track antenna1 = antenna1_track(run, survey);
+  const std::vector<report::TrackPoint> track = antenna1_track(run);
   std::vector<report::DataSpan> spans;
   spans.push_back(data_span("GNSS epochs", "", run.attitude.epochs, [](const auto& e) { return e.time; }));
+  // A streamed run keeps each log's span without its records (trial_stream.hpp).
+  const auto kept_span = [](std::string what, std::string file, const RecordSpan& kept) {
+    return report::DataSpan{std::move(what), std::move(file), kept.records, kept.first, kept.last};
+  };
   for (std::size_t i = 0; i < run.attitude.positions.size(); ++i) {
     const io::PositionLog& log = run.attitude.positions[i];
-    report::DataSpan span = data_span("positions " + (i < survey.antennas.size() ? survey.antennas[i].name : std::to_string(i + 1)),
-                                      log.source, log.records, [](const auto& r) { return r.time; });
-    if (log.records.empty()) {  // a streamed run: the records are counted, antenna 1's were read again
-      span.count = log.data_lines - log.rejected.total();
-      span.timed = i == 0 && antenna1.records == span.count;
-      if (span.timed) std::tie(span.first, span.last) = std::pair(antenna1.first, antenna1.last);
-    }
-    spans.push_back(span);
+    std::string what = "positions " + (i < survey.antennas.size() ? survey.antennas[i].name : std::to_string(i + 1));
+    spans.push_back(run.attitude.streamed ? kept_span(std::move(what), log.source, run.attitude.streamed->spans[i])
+                                          : data_span(std::move(what), log.source, log.records,
+                                                      [](const auto& r) { return r.time; }));
   }
-  if (run.sensor.samples.empty() && run.sensor.lines_used > 0) {
-    spans.push_back({"sensor lines used", run.sensor.source, run.sensor.lines_used, {}, {}, false});
-  } else {
-    spans.push_back(data_span("sensor samples", run.sensor.source, run.sensor.samples, [](const auto& a) { return a.time; }));
-  }
+  spans.push_back(run.sensor_samples ? kept_span("sensor samples", run.sensor.source, *run.sensor_samples)
+                                     : data_span("sensor samples", run.sensor.source, run.sensor.samples,
+                                                 [](const auto& a) { return a.time; }));
   spans.push_back(data_span("compared epochs", "", run.differences, [](const auto& d) { return d.time; }));
   return report::report_html({.survey = survey,
                               .summary = summary,
                               .comparison = run.comparison,
                               .gnss = run.attitude.epochs,
                               .differences = run.differences,
-                              .track = antenna1.points,
+                              .track = track,
                               .spans = spans},
                              assets);
 }

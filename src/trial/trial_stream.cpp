@@ -106,6 +106,12 @@ class Reader {
   std::thread thread_;
 };
 
+// The sensor log read, with its samples' span on their own scale.
+struct SensorRead {
+  io::SensorLog log;
+  RecordSpan samples;
+};
+
 // The sensor's samples with their stamps taken to GPST, like the GNSS epochs.
 class SensorOnGpst {
  public:
@@ -113,18 +119,22 @@ class SensorOnGpst {
   bool read(std::vector<attitude::AttitudeSample>& out, std::size_t lines) {
     const std::size_t first = out.size();
     const bool more = stream_.read(out, lines);
-    for (std::size_t i = first; i < out.size(); ++i) out[i].time = to_gpst(out[i].time);
+    for (std::size_t i = first; i < out.size(); ++i) {
+      span_.add(out[i].time);
+      out[i].time = to_gpst(out[i].time);
+    }
     return more;
   }
-  io::SensorLog finish() { return stream_.finish(); }
+  SensorRead finish() { return {stream_.finish(), span_}; }
   std::uint64_t bytes_consumed() const { return stream_.bytes_consumed(); }
 
  private:
   io::SensorStream stream_;
+  RecordSpan span_;
 };
 
 using PositionReader = Reader<io::PositionStream, io::PositionRecord, io::PositionLog>;
-using SensorReader = Reader<SensorOnGpst, attitude::AttitudeSample, io::SensorLog>;
+using SensorReader = Reader<SensorOnGpst, attitude::AttitudeSample, SensorRead>;
 
 // A block of assembled epochs, solved by a worker.
 struct EpochBlock {
@@ -134,13 +144,15 @@ struct EpochBlock {
   std::vector<unsigned char> filled;
   std::vector<attitude::EpochAttitude> epochs;  // the solutions
   std::vector<Eigen::MatrixXd> sensitivity;    // per epoch, J where solved and wanted
+  std::vector<Eigen::Vector2d> antenna1_lat_lon_deg;  // per epoch, where the track is wanted
   std::promise<void> solved;
 };
 
+// With a sensor to compare: the survey sensitivity and antenna 1's track (for report.html).
 struct SolveSettings {
   AntennaGeometry geometry;
   SolveOptions solve;
-  bool sensitivity = false;
+  bool with_sensor = false;
 };
 
 void solve_block(EpochBlock& b, const SolveSettings& s) {
@@ -149,14 +161,17 @@ void solve_block(EpochBlock& b, const SolveSettings& s) {
   b.sensitivity.resize(n);
   GnssEpoch g;
   g.antenna.resize(b.antennas);
+  if (s.with_sensor) b.antenna1_lat_lon_deg.assign(n, Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
   AdjustedObservations adjusted;
   for (std::size_t i = 0; i < n; ++i) {
     g.time = b.time[i];
     for (std::size_t a = 0; a < b.antennas; ++a) {
       g.antenna[a] = b.filled[i * b.antennas + a] ? &b.records[i * b.antennas + a] : nullptr;
     }
-    attitude::EpochAttitude& e = b.epochs.emplace_back(solve_epoch(g, s.geometry, s.solve, s.sensitivity ? &adjusted : nullptr));
-    if (e.solved && s.sensitivity) b.sensitivity[i] = detail::epoch_survey_sensitivity(adjusted, e, b.antennas);
+    attitude::EpochAttitude& e = b.epochs.emplace_back(solve_epoch(g, s.geometry, s.solve, s.with_sensor ? &adjusted : nullptr));
+    if (!s.with_sensor) continue;
+    if (e.solved) b.sensitivity[i] = detail::epoch_survey_sensitivity(adjusted, e, b.antennas);
+    if (g.antenna[0] != nullptr) b.antenna1_lat_lon_deg[i] = detail::track_point(*g.antenna[0]);
   }
 }
 
@@ -214,6 +229,8 @@ class StreamedRun {
     if (with_sensor_) {
       aligner_.emplace(detail::align_options(*survey_.sensor));
       latency_s_ = survey_.sensor->latency_s;
+      attitude_.streamed.emplace();
+      attitude_.streamed->spans.resize(survey_.antennas.size());
     }
 
     const io::PositionReadOptions read = position_read_options(survey_.gnss);
@@ -251,7 +268,8 @@ class StreamedRun {
     calibration::Alignment alignment = aligner_->finish();
     settle(alignment);
     out.attitude = std::move(attitude_);
-    out.sensor = std::move(sensor_->log());
+    out.sensor = std::move(sensor_->log().log);
+    out.sensor_samples = sensor_->log().samples;
     sensor_.reset();
 
     std::vector<std::optional<double>> solved_speed;
@@ -295,8 +313,9 @@ class StreamedRun {
       const io::PositionRecord& r = *head[pick];
       if (r.time.ns() < last_ns[pick]) throw TimesGoBack{};
       last_ns[pick] = r.time.ns();
-      if (with_sensor_ && pick == 0 && static_cast<int>(r.quality) <= static_cast<int>(min_quality_)) {
-        speed_->add_record(r.time, r.ecef_m);
+      if (with_sensor_) {
+        attitude_.streamed->spans[pick].add(r.time);
+        if (pick == 0 && static_cast<int>(r.quality) <= static_cast<int>(min_quality_)) speed_->add_record(r.time, r.ecef_m);
       }
       grouping_->add(pick, r.time.ns(), r.line, r, close);
       head[pick] = antennas[pick]->next();
@@ -352,6 +371,7 @@ class StreamedRun {
       // Room for every epoch at once (one per record of antenna 1, give or take): growing by
       // doubling would hold both copies for a moment.
       attitude_.epochs.reserve(reserve_for((*antennas_)[0]->estimate_items(antenna1_bytes_)));
+      if (with_sensor_) attitude_.streamed->antenna1_lat_lon_deg.reserve(attitude_.epochs.capacity());
     }
     for (std::size_t i = 0; i < b->epochs.size(); ++i) {
       attitude::EpochAttitude& e = b->epochs[i];
@@ -367,6 +387,7 @@ class StreamedRun {
         settle_ready();
       }
       detail::add_epoch(attitude_, std::move(e));
+      if (with_sensor_) attitude_.streamed->antenna1_lat_lon_deg.push_back(b->antenna1_lat_lon_deg[i]);
     }
     report_progress();
   }

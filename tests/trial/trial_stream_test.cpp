@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The streamed field check (trial_stream.hpp) against the whole-file one (run_trial,
-// run_attitude) on simulated trials: attitude.csv, comparison.csv and summary.json byte for byte,
+// run_attitude) on simulated trials: attitude.csv, comparison.csv, summary.json and report.html
+// (its track and data spans from what the streamed run keeps of antenna 1) byte for byte,
 // whatever the number of solver threads, for every sensor format and for position files with
 // duplicated, junk and missing lines, and for those it hands on to the whole-file run (times
 // going back, an input error).
@@ -29,10 +30,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// What a field check writes that carries its results.
-std::string outputs(const TrialRun& run) {
+// What a field check writes that carries its results (report.html without the chart library).
+std::string outputs(const TrialRun& run, const io::Survey& survey) {
   return report::attitude_csv(run.attitude.epochs) + report::comparison_csv(run.differences) +
-         trial_summary(run).dump(2);
+         trial_summary(run).dump(2) + trial_report_html(run, survey, report::ReportAssets{});
 }
 
 sim::Scenario base(double duration_s, double gnss_rate_hz) {
@@ -61,11 +62,11 @@ void write_lines(const fs::path& file, const std::vector<std::string>& lines) {
 }
 
 void expect_same_as_whole_file_run(const io::Survey& survey) {
-  const std::string expected = outputs(run_trial(survey));
+  const std::string expected = outputs(run_trial(survey), survey);
   for (unsigned threads : {1u, 2u, 3u}) {
     StreamOptions o;
     o.solver_threads = threads;
-    EXPECT_EQ(outputs(stream_trial(survey, o)), expected) << threads << " solver threads";
+    EXPECT_EQ(outputs(stream_trial(survey, o), survey), expected) << threads << " solver threads";
   }
   const AttitudeRun whole = run_attitude(survey);
   const AttitudeRun streamed = stream_attitude(survey);

@@ -40,10 +40,7 @@ struct DataSpan {
   std::string what;  ///< "positions A1", "sensor"
   std::string file;
   std::size_t count = 0;
-  Time first, last;
-  /// false where the run kept the count but not the items (a streamed run keeps the logs'
-  /// accounting only): first and last are then unknown.
-  bool timed = true;
+  Time first, last;  ///< of the items in file order (with count > 0)
 };
 
 /// Antenna 1's geodetic position at one compared epoch, degrees (WGS84); NaN where it had no

@@ -4,7 +4,9 @@
 /// A survey's positions -> attitude, end to end: read every antenna's position file, assemble
 /// epochs, solve each one. Every input line and epoch is used or counted with its reason.
 
+#include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,9 +15,31 @@
 #include "attcal/gnss/baseline_filter.hpp"
 #include "attcal/io/position_record.hpp"
 #include "attcal/io/survey.hpp"
+#include "attcal/time/time.hpp"
 #include "attcal/trial/solve_epoch.hpp"
 
 namespace attcal::trial {
+
+/// A log's records (or samples) counted, with the times of the first and the last in file
+/// order: what a streamed run (trial_stream.hpp), whose logs keep their accounting without their
+/// records, keeps of them for report.html's data spans.
+struct RecordSpan {
+  std::size_t records = 0;
+  Time first, last;  ///< with records > 0
+
+  void add(const Time& t) {
+    if (records++ == 0) first = t;
+    last = t;
+  }
+};
+
+/// What report.html draws of the position logs, kept by a streamed run with a sensor to compare.
+struct StreamedPositions {
+  std::vector<RecordSpan> spans;  ///< per antenna, survey order; duplicates included
+  /// Antenna 1's record of each epoch of AttitudeRun::epochs (same order), geodetic latitude and
+  /// longitude, degrees; NaN where the epoch has no record of antenna 1.
+  std::vector<Eigen::Vector2d> antenna1_lat_lon_deg;
+};
 
 struct AttitudeRun {
   AntennaGeometry geometry;
@@ -29,6 +53,9 @@ struct AttitudeRun {
   /// [gnss] format = "rinex" (raw_gnss.hpp): the carrier-phase baselines the positions were
   /// made of, positions[0].records[i] from baselines->epochs[i]; null for position files.
   std::shared_ptr<const gnss::BaselineRun> baselines;
+  /// A streamed run with a sensor to compare (stream_trial); empty otherwise, where
+  /// positions[i].records have it all.
+  std::optional<StreamedPositions> streamed;
 };
 
 /// The reader options a survey's [gnss] section asks for.

@@ -27,6 +27,9 @@ namespace attcal::trial {
 struct TrialRun {
   AttitudeRun attitude;
   io::SensorLog sensor;  ///< as read; sample times on the sensor's own scale
+  /// A streamed run (trial_stream.hpp), whose sensor log keeps its accounting without its
+  /// samples: how many there were and their first and last times, on the sensor's own scale.
+  std::optional<RecordSpan> sensor_samples;
   calibration::Comparison comparison;
   std::vector<calibration::EpochDifference> differences;  ///< one per compared epoch
   /// gnss == compared + rejected.total(): solved epochs the sensor did not cover are counted
