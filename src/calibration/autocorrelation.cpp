@@ -95,6 +95,9 @@ class LagSums {
     constexpr std::size_t K = kFftLags, N = 2 * kFftLags, kBins = K + 1;
     const std::size_t q = lag / K;
     const std::size_t blocks = (z_.size() + K - 1) / K;
+    sums_.assign(K, 0.0);
+    first_ = q * K;
+    if (first_ >= z_.size()) return;  // no pair this far apart
     // kissfft's real transforms: the half spectrum (K + 1 bins) forward, no 1/N scaling back.
     Eigen::FFT<double> transforms;
     auto& fft = transforms.impl();
@@ -127,9 +130,9 @@ class LagSums {
     }
     std::vector<double> r(N);
     fft.inv(r.data(), sum.data(), static_cast<int>(N));
-    sums_.resize(K);
-    for (std::size_t m = 0; m < K; ++m) sums_[m] = r[m] / static_cast<double>(N);  // the unscaled inverse's N
-    first_ = q * K;
+    // Lags the span does not reach have no pair: exactly 0, not the transforms' rounding.
+    const std::size_t reached = std::min(K, z_.size() - first_);
+    for (std::size_t m = 0; m < reached; ++m) sums_[m] = r[m] / static_cast<double>(N);  // the unscaled inverse's N
   }
 
   std::span<const std::int64_t> index_;

@@ -226,7 +226,7 @@ LatencyEstimate estimate_latency(const GnssSeries& series, std::span<const attit
     est.bias_rad = fit.bias_rad;
   }
 
-  // The shifts are independent re-alignments: walked together, half of them on each core.
+  // The shifts are independent re-alignments: walked together, a range of them per hardware thread.
   const auto half = static_cast<int>(std::llround(options.curve_half_width_s / options.curve_step_s));
   est.curve.resize(static_cast<std::size_t>(2 * half + 1));
   std::vector<AlignOptions> shifted(est.curve.size(), configured);

@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <future>
 #include <memory>
-#include <tuple>
 #include <unordered_map>
 #include <utility>
 

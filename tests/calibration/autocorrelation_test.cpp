@@ -133,8 +133,8 @@ GappedSeries gapped_ar1(std::size_t n, double phi, unsigned seed) {
 }
 
 TEST(Autocorrelation, MatchesTheBruteForcePairSumsAtEveryLagDirectAndByFft) {
-  // Lags 1-63 are summed directly, from 64 on by FFT in chunks of 1024 (64-1087, 1088-2111,
-  // 2112-3135): 2600 lags cross both chunk boundaries and the end of the span's last block.
+  // Lags 0-31 are summed directly, from 32 on by FFT in chunks of 1024 (0-1023, 1024-2047,
+  // 2048-3071): 2600 lags cross both chunk boundaries and the end of the span's last block.
   const GappedSeries s = gapped_ar1(6000, 0.9, 5);
   const std::size_t max_lag = 2600;
   const std::vector<double> rho = autocorrelation(s.x, s.index, max_lag);
@@ -147,6 +147,24 @@ TEST(Autocorrelation, MatchesTheBruteForcePairSumsAtEveryLagDirectAndByFft) {
   for (std::size_t k = 0; k <= max_lag; ++k) {
     ASSERT_NEAR(rho[k], static_cast<double>(p.g[k] / p.g[0]), 1e-12) << "lag " << k;
   }
+}
+
+TEST(Autocorrelation, LagsBeyondAShortSpanAreExactlyZeroByFftToo) {
+  // About 300 grid steps, a tenth missing: the FFT's first chunk (lags 0-1023) reaches past the
+  // span's last lag, and a second chunk (1024-2047) starts past it. Lags without a pair sum to 0
+  // exactly.
+  const GappedSeries s = gapped_ar1(300, 0.8, 13);
+  const auto last_lag = static_cast<std::size_t>(s.index.back() - s.index.front());
+  const std::size_t max_lag = 1500;
+  const std::vector<double> rho = autocorrelation(s.x, s.index, max_lag);
+  double mean = 0.0;
+  for (double v : s.x) mean += v;
+  mean /= static_cast<double>(s.x.size());
+  const PairSums p = brute_force_pair_sums(s.x, s.index, mean, max_lag);
+  for (std::size_t k = 0; k <= last_lag; ++k) {
+    ASSERT_NEAR(rho[k], static_cast<double>(p.g[k] / p.g[0]), 1e-12) << "lag " << k;  // n eps = 3e-14
+  }
+  for (std::size_t k = last_lag + 1; k <= max_lag; ++k) ASSERT_EQ(rho[k], 0.0) << "lag " << k;
 }
 
 TEST(HacVariance, MatchesTheBruteForceBartlettSumPastTheFftsFirstLag) {

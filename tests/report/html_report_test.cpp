@@ -115,8 +115,8 @@ nlohmann::json page_data(const std::string& page) {
 }
 
 TEST_F(HtmlReport, AStreamedRunDrawsTheSameTrack) {
-  // The streamed run keeps the position logs without their records; the page reads antenna 1's
-  // positions again and must draw exactly the whole-file run's track.
+  // The streamed run keeps the position logs without their records, and antenna 1's track and
+  // each log's span as it reads them: the page must draw exactly the whole-file run's track.
   const report::ReportAssets assets = report::read_report_assets(assets_dir_.string());
   const std::string streamed = trial::trial_report_html(trial::stream_trial(survey_), survey_, assets);
   const nlohmann::json whole = page_data(trial::trial_report_html(run_, survey_, assets))["track"];
@@ -124,7 +124,7 @@ TEST_F(HtmlReport, AStreamedRunDrawsTheSameTrack) {
   EXPECT_EQ(track, whole);
   EXPECT_EQ(track["lat"].size(), run_.differences.size());
   for (const nlohmann::json& v : track["lat"]) EXPECT_TRUE(v.is_number());
-  // Antenna 1's span is known again; the other antennas' records are counted.
+  // Antenna 1's span is shown, from what the stream kept.
   EXPECT_NE(streamed.find(html_time(run_.attitude.positions.front().records.front().time)), std::string::npos);
 }
 

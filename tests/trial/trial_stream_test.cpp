@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The streamed field check (trial_stream.hpp) against the whole-file one (run_trial,
 // run_attitude) on simulated trials: attitude.csv, comparison.csv, summary.json and report.html
-// (its track and data spans from what the streamed run keeps of antenna 1) byte for byte,
+// (its track and data spans from what the streamed run keeps of the logs) byte for byte,
 // whatever the number of solver threads, for every sensor format and for position files with
 // duplicated, junk and missing lines, and for those it hands on to the whole-file run (times
 // going back, an input error).

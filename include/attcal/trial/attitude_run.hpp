@@ -53,8 +53,9 @@ struct AttitudeRun {
   /// [gnss] format = "rinex" (raw_gnss.hpp): the carrier-phase baselines the positions were
   /// made of, positions[0].records[i] from baselines->epochs[i]; null for position files.
   std::shared_ptr<const gnss::BaselineRun> baselines;
-  /// A streamed run with a sensor to compare (stream_trial); empty otherwise, where
-  /// positions[i].records have it all.
+  /// A streamed run with a sensor to compare (stream_trial). Empty otherwise: the whole-file
+  /// runs keep positions[i].records, and a streamed run without a sensor (stream_attitude)
+  /// keeps neither, having no report.html to draw.
   std::optional<StreamedPositions> streamed;
 };
 
