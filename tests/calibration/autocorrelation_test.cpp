@@ -114,7 +114,7 @@ PairSums brute_force_pair_sums(const std::vector<double>& x, const std::vector<s
   return p;
 }
 
-// An AR(1) series on 6000 grid steps with a tenth of them missing at random.
+// An AR(1) series on n grid steps with a tenth of them missing at random.
 struct GappedSeries {
   std::vector<double> x;
   std::vector<std::int64_t> index;
@@ -132,21 +132,27 @@ GappedSeries gapped_ar1(std::size_t n, double phi, unsigned seed) {
   return s;
 }
 
+// rho_0..rho_max_lag of the series by brute force (the sums in long double, about its own mean).
+std::vector<double> brute_force_rho(const GappedSeries& s, std::size_t max_lag) {
+  double mean = 0.0;
+  for (double v : s.x) mean += v;
+  mean /= static_cast<double>(s.x.size());
+  const PairSums p = brute_force_pair_sums(s.x, s.index, mean, max_lag);
+  std::vector<double> rho(max_lag + 1);
+  for (std::size_t k = 0; k <= max_lag; ++k) rho[k] = static_cast<double>(p.g[k] / p.g[0]);
+  return rho;
+}
+
 TEST(Autocorrelation, MatchesTheBruteForcePairSumsAtEveryLagDirectAndByFft) {
   // Lags 0-31 are summed directly, from 32 on by FFT in chunks of 1024 (0-1023, 1024-2047,
   // 2048-3071): 2600 lags cross both chunk boundaries and the end of the span's last block.
   const GappedSeries s = gapped_ar1(6000, 0.9, 5);
   const std::size_t max_lag = 2600;
   const std::vector<double> rho = autocorrelation(s.x, s.index, max_lag);
-  double mean = 0.0;
-  for (double v : s.x) mean += v;
-  mean /= static_cast<double>(s.x.size());
-  const PairSums p = brute_force_pair_sums(s.x, s.index, mean, max_lag);
+  const std::vector<double> expected = brute_force_rho(s, max_lag);
   // Relative to g(0): the direct sums' rounding is at most n eps = 6e-13 (|sum d_i d_{i+k}| <=
   // g(0)), the FFT's about eps log2(2048) per block, 2.4e-15 over the 6 blocks.
-  for (std::size_t k = 0; k <= max_lag; ++k) {
-    ASSERT_NEAR(rho[k], static_cast<double>(p.g[k] / p.g[0]), 1e-12) << "lag " << k;
-  }
+  for (std::size_t k = 0; k <= max_lag; ++k) ASSERT_NEAR(rho[k], expected[k], 1e-12) << "lag " << k;
 }
 
 TEST(Autocorrelation, LagsBeyondAShortSpanAreExactlyZeroByFftToo) {
@@ -157,13 +163,8 @@ TEST(Autocorrelation, LagsBeyondAShortSpanAreExactlyZeroByFftToo) {
   const auto last_lag = static_cast<std::size_t>(s.index.back() - s.index.front());
   const std::size_t max_lag = 1500;
   const std::vector<double> rho = autocorrelation(s.x, s.index, max_lag);
-  double mean = 0.0;
-  for (double v : s.x) mean += v;
-  mean /= static_cast<double>(s.x.size());
-  const PairSums p = brute_force_pair_sums(s.x, s.index, mean, max_lag);
-  for (std::size_t k = 0; k <= last_lag; ++k) {
-    ASSERT_NEAR(rho[k], static_cast<double>(p.g[k] / p.g[0]), 1e-12) << "lag " << k;  // n eps = 3e-14
-  }
+  const std::vector<double> expected = brute_force_rho(s, last_lag);
+  for (std::size_t k = 0; k <= last_lag; ++k) ASSERT_NEAR(rho[k], expected[k], 1e-12) << "lag " << k;  // n eps = 3e-14
   for (std::size_t k = last_lag + 1; k <= max_lag; ++k) ASSERT_EQ(rho[k], 0.0) << "lag " << k;
 }
 
