@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Cost of the sensor diagnostics' kernels on long series (issue 6's latency, misalignment and
 // correction uncertainty): the effective sample size of an AR(1) series (Geyer's sequence over
-// the lag sums; its cost grows with the truncation lag, so with the correlation time), and one
+// the lag sums, direct to lag 31 and by FFT in chunks of 1024 lags beyond: past a few dozen
+// lags its cost hardly grows with the truncation lag), and one
 // Gauss-Newton estimate of the mounting misalignment (items/s = epochs/s).
 
 #include <benchmark/benchmark.h>

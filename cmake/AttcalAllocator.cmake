@@ -3,7 +3,7 @@
 # bench/trial_phases) link to allocate with. A 24 h trial makes some 20 million allocations and
 # first-touches about 1.5 GB of pages; with gperftools' tcmalloc (Debian's libgoogle-perftools-dev)
 # it runs about 15 % faster end to end than with glibc's malloc, for a few per cent more peak
-# memory (bench/README.md, "The allocator"). The library itself never chooses an allocator: a
+# memory (bench/README.md, "The allocator, and the lag sums by FFT"). The library itself never chooses an allocator: a
 # program that links it keeps its own.
 #
 # ATTCAL_TCMALLOC (ON unless the build is sanitized: AddressSanitizer brings its own allocator)

@@ -102,28 +102,26 @@ class LagSums {
     Eigen::FFT<double> transforms;
     auto& fft = transforms.impl();
     std::vector<double> block(N, 0.0);  // a_b, then K zeros
-    std::vector<std::complex<double>> ring((q + 2) * kBins);  // A_b ... A_{b+q+1}
-    std::vector<std::complex<double>> sum(kBins, 0.0);
-    std::size_t computed = 0;  // spectra A_0 .. A_{computed - 1} done
-    const auto spectrum = [&](std::size_t b) -> const std::complex<double>* {
-      std::complex<double>* a = ring.data() + (b % (q + 2)) * kBins;
-      for (; computed <= b; ++computed) {
-        std::complex<double>* to = ring.data() + (computed % (q + 2)) * kBins;
-        if (computed >= blocks) {
-          std::fill(to, to + kBins, 0.0);
-          continue;
-        }
-        const auto from = z_.begin() + static_cast<std::ptrdiff_t>(computed * K);
-        const auto count = static_cast<std::ptrdiff_t>(std::min(K, z_.size() - computed * K));
-        std::fill(std::copy(from, from + count, block.begin()), block.begin() + K, 0.0);
-        fft.fwd(to, block.data(), static_cast<int>(N));
+    std::vector<std::complex<double>> ring((q + 2) * kBins);  // A_b ... A_{b+q+1}, slot b mod (q + 2)
+    const auto slot = [&](std::size_t b) { return ring.data() + (b % (q + 2)) * kBins; };
+    // A_b into its slot; zeros past the span's last block.
+    const auto transform = [&](std::size_t b) {
+      if (b >= blocks) {
+        std::fill(slot(b), slot(b) + kBins, 0.0);
+        return;
       }
-      return a;
+      const auto from = z_.begin() + static_cast<std::ptrdiff_t>(b * K);
+      const auto count = static_cast<std::ptrdiff_t>(std::min(K, z_.size() - b * K));
+      std::fill(std::copy(from, from + count, block.begin()), block.begin() + K, 0.0);
+      fft.fwd(slot(b), block.data(), static_cast<int>(N));
     };
+    for (std::size_t b = 0; b <= q; ++b) transform(b);  // q < blocks: first_ is within the span
+    std::vector<std::complex<double>> sum(kBins, 0.0);
     for (std::size_t b = 0; b + q < blocks; ++b) {
-      const std::complex<double>* far = spectrum(b + q + 1);
-      const std::complex<double>* near = spectrum(b + q);
-      const std::complex<double>* own = spectrum(b);
+      transform(b + q + 1);  // over A_{b-1}, no longer needed
+      const std::complex<double>* own = slot(b);
+      const std::complex<double>* near = slot(b + q);
+      const std::complex<double>* far = slot(b + q + 1);
       for (std::size_t j = 0; j < kBins; ++j) {
         sum[j] += std::conj(own[j]) * (j % 2 == 0 ? near[j] + far[j] : near[j] - far[j]);
       }
