@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 // Where the time of `attcal run` goes (bench/README.md): the streamed field check of a survey
 // timed in its phases, wall clock and the process's CPU time for each:
-//   stream   reading, merging, solving (every core), aligning, until every input byte is read;
+//   stream   reading, merging, solving (every core), aligning, attitude.csv written as the epochs
+//            are solved (stream_trial_into), until every input byte is read;
 //   finish   Tables 2 and 3, the latency, misalignment and correction-uncertainty diagnostics and
 //            the bins (two threads);
-//   outputs  attitude.csv, comparison.csv, summary.json, report.md, report.html.
+//   outputs  comparison.csv, summary.json, report.md, report.html.
 // Usage: trial_phases SURVEY.toml OUT_DIR
 
 #include <sys/resource.h>
@@ -54,7 +55,7 @@ int main(int argc, char** argv) {
     options.progress = [&](const attcal::trial::StreamProgress& p) {
       if (!read && p.bytes_read >= p.bytes_total) read = Clock::now();
     };
-    const attcal::trial::TrialRun run = attcal::trial::stream_trial(survey, options);
+    const attcal::trial::TrialRun run = attcal::trial::stream_trial_into(survey, argv[2], options);
     const Clock finished = Clock::now();
     attcal::trial::write_trial_outputs(run, survey, argv[2], assets);
     const Clock written = Clock::now();

@@ -30,7 +30,7 @@ Runner add_demo_command(CLI::App& app) {
     const io::Survey survey = io::read_survey((std::filesystem::path(o->data) / "survey.toml").string());
     const report::ReportAssets assets = report::read_report_assets((data_dir() / "report").lexically_normal().string());
     auto progress = std::make_unique<Progress>(false);
-    const trial::TrialRun run = trial::stream_trial(survey, progress->stream_options());
+    const trial::TrialRun run = trial::stream_trial_into(survey, o->out, progress->stream_options());
     progress->stage("writing the outputs");
     trial::write_trial_outputs(run, survey, o->out, assets);
     progress.reset();

@@ -66,8 +66,8 @@ Runner add_run_command(CLI::App& app) {
     if (survey.reference) return run_reference_comparison(survey, o->out, o->strict, o->quiet, o->json);
     const report::ReportAssets assets = report::read_report_assets((data_dir() / "report").lexically_normal().string());
     auto progress = std::make_unique<Progress>(o->quiet);
-    const trial::TrialRun run = trial::stream_trial(survey, progress->stream_options());
     const std::string dir = output_dir(survey, o->out);
+    const trial::TrialRun run = trial::stream_trial_into(survey, dir, progress->stream_options());
     progress->stage("writing the outputs");
     trial::write_trial_outputs(run, survey, dir, assets);
     progress.reset();

@@ -52,10 +52,9 @@ nlohmann::json page_data(const HtmlReportInput& in) {
     diff[0][i] = rad_to_arcsec(d.heading_rad);
     diff[1][i] = rad_to_arcsec(d.pitch_rad);
     diff[2][i] = rad_to_arcsec(d.roll_rad);
-    while (g < in.gnss.size() && in.gnss[g].time.ns() < d.time.ns()) ++g;
-    if (g < in.gnss.size() && in.gnss[g].time == d.time && in.gnss[g].solved) {
-      const Eigen::Vector3d sd = in.gnss[g].sd_rad();
-      for (int a = 0; a < 3; ++a) diff[3 + a][i] = rad_to_arcsec(sd[a]);
+    while (g < in.solved.size() && in.solved.time[g].ns() < d.time.ns()) ++g;
+    if (g < in.solved.size() && in.solved.time[g] == d.time) {
+      for (int a = 0; a < 3; ++a) diff[3 + a][i] = rad_to_arcsec(in.solved_sd_rad[g][a]);
     }
     track[0][i] = in.track[i].lat_deg;
     track[1][i] = in.track[i].lon_deg;
@@ -63,11 +62,9 @@ nlohmann::json page_data(const HtmlReportInput& in) {
   }
   std::vector<double> px;
   std::vector<std::vector<double>> precision(3);
-  for (const attitude::EpochAttitude& e : in.gnss) {
-    if (!e.solved) continue;
-    px.push_back(clock_s(e.time));
-    const Eigen::Vector3d sd = e.sd_rad();
-    for (int a = 0; a < 3; ++a) precision[a].push_back(rad_to_arcsec(sd[a]));
+  for (std::size_t k = 0; k < in.solved.size(); ++k) {
+    px.push_back(clock_s(in.solved.time[k]));
+    for (int a = 0; a < 3; ++a) precision[a].push_back(rad_to_arcsec(in.solved_sd_rad[k][a]));
   }
 
   nlohmann::json j;
@@ -321,9 +318,9 @@ std::string figure_sections(const HtmlReportInput& in) {
   return fmt::to_string(out);
 }
 
-std::string time_span_text(std::span<const attitude::EpochAttitude> gnss) {
-  if (gnss.empty()) return "no GNSS epochs";
-  const std::string first = format_iso(gnss.front().time, 0), last = format_iso(gnss.back().time, 0);
+std::string time_span_text(const DataSpan& epochs) {
+  if (epochs.count == 0) return "no GNSS epochs";
+  const std::string first = format_iso(epochs.first, 0), last = format_iso(epochs.last, 0);
   return fmt::format("{} {} &ndash; {}{} GPST", first.substr(0, 10), first.substr(11),
                      last.substr(0, 10) == first.substr(0, 10) ? "" : last.substr(0, 10) + " ", last.substr(11));
 }
@@ -346,7 +343,7 @@ std::string report_html(const HtmlReportInput& in, const ReportAssets& assets) {
                  "</div><h1>Attitude sensor against multi-antenna GNSS</h1><p class=\"meta\"><code>{}</code> &middot; "
                  "{} &middot; {} antennas</p></div></header>\n",
                  escape(version_line()), survey_name, assets.chart_style, assets.page_style, escape(in.survey.path),
-                 time_span_text(in.gnss), in.survey.antennas.size());
+                 time_span_text(in.epochs), in.survey.antennas.size());
   fmt::format_to(o,
                  "<nav class=\"toc\"><div class=\"inner\"><a href=\"#verdict\">Verdict</a><a href=\"#correction\">"
                  "Correction</a><a href=\"#trial\">Trial</a><a href=\"#tables\">Tables</a><a href=\"#attitude\">"

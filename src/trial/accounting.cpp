@@ -5,7 +5,7 @@ namespace attcal::trial {
 
 report::EpochAccount epoch_account(const AttitudeRun& run) {
   report::EpochAccount a;
-  a.gnss = run.epochs.size();
+  a.gnss = run.epochs_handed_on.value_or(run.epochs.size());
   a.solved = run.solved;
   a.rejected = run.rejected_epochs;
   a.excluded_antennas = run.excluded_antennas;

@@ -40,8 +40,7 @@ io::PositionLog read_positions(const std::string& path, const io::GnssSection& g
 
 namespace detail {
 
-void add_epoch(AttitudeRun& run, attitude::EpochAttitude e) {
-  const std::size_t number = run.epochs.size() + 1;
+void count_epoch(AttitudeRun& run, const attitude::EpochAttitude& e, std::size_t number) {
   if (e.solved) {
     ++run.solved;
     if (!e.global_test_passed) ++run.global_test_failed;
@@ -49,6 +48,10 @@ void add_epoch(AttitudeRun& run, attitude::EpochAttitude e) {
   } else {
     run.rejected_epochs.add(e.status, number);
   }
+}
+
+void add_epoch(AttitudeRun& run, attitude::EpochAttitude e) {
+  count_epoch(run, e, run.epochs.size() + 1);
   run.epochs.push_back(std::move(e));
 }
 

@@ -28,18 +28,39 @@ void write_output_file(const std::string& dir, const std::string& name, const st
   write_output_file(dir, name, [&text](const report::TextSink& write) { write(text); });
 }
 
-void write_output_file(const std::string& dir, const std::string& name,
-                       const std::function<void(const report::TextSink&)>& produce) {
+OutputFile::OutputFile(const std::string& dir, const std::string& name) : file_(nullptr, &std::fclose) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir, 0, "cannot create output folder: " + ec.message());
-  const std::string path = (std::filesystem::path(dir) / name).string();
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!f) throw InputError(path, 0, "cannot write");
-  produce([&](std::string_view piece) {
-    if (std::fwrite(piece.data(), 1, piece.size(), f.get()) != piece.size()) throw InputError(path, 0, "cannot write");
-  });
-  if (std::fflush(f.get()) != 0) throw InputError(path, 0, "cannot write");
+  path_ = (std::filesystem::path(dir) / name).string();
+  file_.reset(std::fopen(path_.c_str(), "wb"));
+  if (!file_) throw InputError(path_, 0, "cannot write");
+  sink_ = [this](std::string_view piece) {
+    if (!file_ || std::fwrite(piece.data(), 1, piece.size(), file_.get()) != piece.size()) {
+      throw InputError(path_, 0, "cannot write");
+    }
+  };
+}
+
+OutputFile::~OutputFile() {
+  if (!file_) return;
+  file_.reset();
+  std::error_code ec;
+  std::filesystem::remove(path_, ec);
+}
+
+void OutputFile::commit() {
+  if (!file_) return;
+  const bool flushed = std::fflush(file_.get()) == 0;
+  const bool closed = std::fclose(file_.release()) == 0;
+  if (!flushed || !closed) throw InputError(path_, 0, "cannot write");
+}
+
+void write_output_file(const std::string& dir, const std::string& name,
+                       const std::function<void(const report::TextSink&)>& produce) {
+  OutputFile file(dir, name);
+  produce(file.sink());
+  file.commit();
 }
 
 namespace {
@@ -115,11 +136,12 @@ namespace {
 std::vector<report::TrackPoint> antenna1_track(const TrialRun& run) {
   std::vector<report::TrackPoint> points(run.differences.size());
   if (const std::optional<StreamedPositions>& kept = run.attitude.streamed) {
-    // The compared epochs are some of the epochs, in the same order.
+    // The compared epochs are some of the solved ones, in the same order.
+    const std::vector<Time>& solved = run.solved.series.time;
     std::size_t e = 0;
     for (std::size_t i = 0; i < run.differences.size(); ++i) {
-      while (e < run.attitude.epochs.size() && run.attitude.epochs[e].time != run.differences[i].time) ++e;
-      if (e == run.attitude.epochs.size()) break;
+      while (e < solved.size() && solved[e] != run.differences[i].time) ++e;
+      if (e == solved.size()) break;
       points[i] = {kept->antenna1_lat_lon_deg[e][0], kept->antenna1_lat_lon_deg[e][1]};
     }
     return points;
@@ -163,11 +185,13 @@ std::string trial_report_html(const TrialRun& run, const io::Survey& survey, con
   const nlohmann::json summary = trial_summary(run, survey);
   const std::vector<report::TrackPoint> track = antenna1_track(run);
   std::vector<report::DataSpan> spans;
-  spans.push_back(data_span("GNSS epochs", "", run.attitude.epochs, [](const auto& e) { return e.time; }));
   // A streamed run keeps each log's span without its records (trial_stream.hpp).
   const auto kept_span = [](std::string what, std::string file, const RecordSpan& kept) {
     return report::DataSpan{std::move(what), std::move(file), kept.records, kept.first, kept.last};
   };
+  spans.push_back(run.attitude.streamed
+                      ? kept_span("GNSS epochs", "", run.attitude.streamed->epochs)
+                      : data_span("GNSS epochs", "", run.attitude.epochs, [](const auto& e) { return e.time; }));
   for (std::size_t i = 0; i < run.attitude.positions.size(); ++i) {
     const io::PositionLog& log = run.attitude.positions[i];
     std::string what = "positions " + (i < survey.antennas.size() ? survey.antennas[i].name : std::to_string(i + 1));
@@ -182,11 +206,25 @@ std::string trial_report_html(const TrialRun& run, const io::Survey& survey, con
   return report::report_html({.survey = survey,
                               .summary = summary,
                               .comparison = run.comparison,
-                              .gnss = run.attitude.epochs,
+                              .epochs = spans.front(),
+                              .solved = run.solved.series,
+                              .solved_sd_rad = run.solved.sd_rad,
                               .differences = run.differences,
                               .track = track,
                               .spans = spans},
                              assets);
+}
+
+TrialRun stream_trial_into(const io::Survey& survey, const std::string& dir, StreamOptions options) {
+  OutputFile file(dir, "attitude.csv");
+  report::AttitudeCsvWriter csv(file.sink());
+  options.epochs = [&csv](const attitude::EpochAttitude& e) { csv.add(e); };
+  TrialRun run = stream_trial(survey, options);
+  if (run.attitude.epochs_handed_on) {
+    csv.finish();
+    file.commit();
+  }
+  return run;
 }
 
 void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const std::string& dir,
@@ -197,8 +235,10 @@ void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const st
   std::future<void> second = std::async(std::launch::async, [&] {
     write_output_file(dir, "report.html", trial_report_html(run, survey, assets));
   });
-  write_output_file(dir, "attitude.csv",
-                    [&](const report::TextSink& write) { report::write_attitude_csv(run.attitude.epochs, write); });
+  if (!run.attitude.epochs_handed_on) {
+    write_output_file(dir, "attitude.csv",
+                      [&](const report::TextSink& write) { report::write_attitude_csv(run.attitude.epochs, write); });
+  }
   write_output_file(dir, "comparison.csv",
                     [&](const report::TextSink& write) { report::write_comparison_csv(run.differences, write); });
   write_output_file(dir, "report.md", trial_report_markdown(run, survey));

@@ -52,6 +52,20 @@ bool as_adjusted(const std::vector<std::size_t>& use, const attitude::EpochAttit
 
 }  // namespace
 
+void SolvedEpochs::add(const attitude::EpochAttitude& e, std::size_t n) {
+  series.time.push_back(e.time);
+  series.attitude.push_back(e.attitude);
+  sd_rad.push_back(e.sd_rad());
+  number.push_back(n);
+}
+
+void SolvedEpochs::reserve(std::size_t epochs) {
+  series.time.reserve(epochs);
+  series.attitude.reserve(epochs);
+  sd_rad.reserve(epochs);
+  number.reserve(epochs);
+}
+
 namespace detail {
 
 Eigen::MatrixXd epoch_survey_sensitivity(const AdjustedObservations& adjusted, const attitude::EpochAttitude& e,
@@ -92,39 +106,25 @@ void complete_comparison(TrialRun& run, std::span<const attitude::AttitudeSample
                          calibration::Alignment alignment, const calibration::SurveyPropagation* propagation,
                          std::span<const std::optional<double>> speed, const io::SensorSection& options,
                          const io::SoundingsSection& soundings) {
-  std::vector<const attitude::EpochAttitude*> solved;
-  calibration::GnssSeries series;
-  series.time.reserve(alignment.at_epoch.size());
-  series.attitude.reserve(alignment.at_epoch.size());
-  for (const attitude::EpochAttitude& e : run.attitude.epochs) {
-    if (!e.solved) continue;
-    solved.push_back(&e);
-    series.time.push_back(e.time);
-    series.attitude.push_back(e.attitude);
-  }
+  const calibration::GnssSeries& series = run.solved.series;
   calibration::ComparisonAccumulator acc({arcsec_to_rad(options.nominal_heading_arcsec),
                                           arcsec_to_rad(options.nominal_pitch_arcsec),
                                           arcsec_to_rad(options.nominal_roll_arcsec)});
   acc.reserve(static_cast<std::size_t>(std::count_if(alignment.at_epoch.begin(), alignment.at_epoch.end(),
                                                       [](const auto& a) { return a.has_value(); })));
-  for (std::size_t i = 0; i < solved.size(); ++i) {
-    const Eigen::Vector3d sd = solved[i]->sd_rad();
-    acc.add(solved[i]->attitude, {sd[0], sd[1], sd[2]}, alignment.at_epoch[i]);
+  for (std::size_t i = 0; i < run.solved.size(); ++i) {
+    const Eigen::Vector3d& sd = run.solved.sd_rad[i];
+    acc.add(series.attitude[i], {sd[0], sd[1], sd[2]}, alignment.at_epoch[i]);
   }
   run.comparison = acc.result();
   run.differences = acc.take_differences();
   // Compared: what follows needs the alignment's tallies alone.
   std::vector<std::optional<calibration::AlignedSample>>().swap(alignment.at_epoch);
-  std::vector<const attitude::EpochAttitude*>().swap(solved);
 
   run.epochs = epoch_account(run.attitude);
   run.epochs.compared = run.differences.size();
   // The alignment numbers the solved epochs; the accounting names GNSS epochs.
-  std::vector<std::size_t> solved_number;
-  for (std::size_t i = 0; i < run.attitude.epochs.size(); ++i) {
-    if (run.attitude.epochs[i].solved) solved_number.push_back(i + 1);
-  }
-  run.epochs.rejected.merge(alignment.epochs_unaligned, solved_number);
+  run.epochs.rejected.merge(alignment.epochs_unaligned, run.solved.number);
 
   run.sensor_lines.role = "sensor";
   run.sensor_lines.file = run.sensor.source;
@@ -174,10 +174,10 @@ TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::Se
   // The sensor on GPS time, like the GNSS epochs.
   std::vector<attitude::AttitudeSample> samples = run.sensor.samples;
   for (attitude::AttitudeSample& s : samples) s.time = to_gpst(s.time);
-  std::vector<Time> solved_times;
-  for (const attitude::EpochAttitude& e : run.attitude.epochs) {
-    if (e.solved) solved_times.push_back(e.time);
+  for (std::size_t i = 0; i < run.attitude.epochs.size(); ++i) {
+    if (run.attitude.epochs[i].solved) run.solved.add(run.attitude.epochs[i], i + 1);
   }
+  const std::vector<Time>& solved_times = run.solved.series.time;
   calibration::Alignment alignment = calibration::align(solved_times, samples, detail::align_options(options));
 
   std::optional<calibration::SurveyPropagation> propagation;

@@ -19,8 +19,11 @@
 
 namespace attcal::trial::detail {
 
-/// Appends an epoch's attitude to the run and counts it (solved, failed global test, excluded
-/// antenna, or rejected under its status; examples are 1-based epoch numbers).
+/// Counts an epoch's attitude in the run: solved, failed global test, excluded antenna, or
+/// rejected under its status; examples are 1-based epoch numbers, `number` this epoch's.
+void count_epoch(AttitudeRun& run, const attitude::EpochAttitude& e, std::size_t number);
+
+/// Appends an epoch's attitude to the run and counts it.
 void add_epoch(AttitudeRun& run, attitude::EpochAttitude e);
 
 /// J (survey_sensitivities) of solved epoch `e` from what its adjustment was given, mapped onto
@@ -40,8 +43,8 @@ Eigen::Vector2d track_point(const io::PositionRecord& r);
 /// The alignment options of a survey's [sensor] section.
 calibration::AlignOptions align_options(const io::SensorSection& options);
 
-/// The rest of a field check once run.attitude and run.sensor are set and the sensor (on GPST,
-/// `samples`) is aligned to the solved epochs: Tables 2 and 3, the accounting, the diagnostics
+/// The rest of a field check once run.attitude, run.solved and run.sensor are set and the sensor
+/// (on GPST, `samples`) is aligned to the solved epochs: Tables 2 and 3, the accounting, the diagnostics
 /// (`propagation` may be nullptr), the bins with `speed` (per solved epoch, or empty) and the
 /// soundings. The alignment's samples are released once compared, before the diagnostics.
 void complete_comparison(TrialRun& run, std::span<const attitude::AttitudeSample> samples,

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <deque>
+#include <exception>
 #include <filesystem>
 #include <functional>
 #include <future>
@@ -34,6 +35,11 @@ constexpr std::size_t kEpochsPerBlock = 2048;  // epochs a solver takes at a tim
 
 // A position file's times went back: the run is handed to the whole-file reading.
 struct TimesGoBack {};
+
+// StreamOptions::epochs threw: the run ends with its exception, not handed on.
+struct HandOnFailed {
+  std::exception_ptr error;
+};
 
 // What a reading thread hands on: items in file order, and the log after the last of them.
 template <typename Item, typename Log>
@@ -144,7 +150,7 @@ struct EpochBlock {
   std::vector<unsigned char> filled;
   std::vector<attitude::EpochAttitude> epochs;  // the solutions
   std::vector<Eigen::MatrixXd> sensitivity;    // per epoch, J where solved and wanted
-  std::vector<Eigen::Vector2d> antenna1_lat_lon_deg;  // per epoch, where the track is wanted
+  std::vector<Eigen::Vector2d> antenna1_lat_lon_deg;  // per epoch, where solved and the track is wanted
   std::promise<void> solved;
 };
 
@@ -161,7 +167,7 @@ void solve_block(EpochBlock& b, const SolveSettings& s) {
   b.sensitivity.resize(n);
   GnssEpoch g;
   g.antenna.resize(b.antennas);
-  if (s.with_sensor) b.antenna1_lat_lon_deg.assign(n, Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  if (s.with_sensor) b.antenna1_lat_lon_deg.resize(n);
   AdjustedObservations adjusted;
   for (std::size_t i = 0; i < n; ++i) {
     g.time = b.time[i];
@@ -169,9 +175,9 @@ void solve_block(EpochBlock& b, const SolveSettings& s) {
       g.antenna[a] = b.filled[i * b.antennas + a] ? &b.records[i * b.antennas + a] : nullptr;
     }
     attitude::EpochAttitude& e = b.epochs.emplace_back(solve_epoch(g, s.geometry, s.solve, s.with_sensor ? &adjusted : nullptr));
-    if (!s.with_sensor) continue;
-    if (e.solved) b.sensitivity[i] = detail::epoch_survey_sensitivity(adjusted, e, b.antennas);
-    if (g.antenna[0] != nullptr) b.antenna1_lat_lon_deg[i] = detail::track_point(*g.antenna[0]);
+    if (!s.with_sensor || !e.solved) continue;
+    b.sensitivity[i] = detail::epoch_survey_sensitivity(adjusted, e, b.antennas);
+    b.antenna1_lat_lon_deg[i] = detail::track_point(*g.antenna[0]);  // a solved epoch has antenna 1
   }
 }
 
@@ -255,6 +261,7 @@ class StreamedRun {
     for (std::size_t a = 0; a < antennas.size(); ++a) attitude_.positions.push_back(std::move(antennas[a]->log()));
     attitude_.duplicate_records = std::move(grouping_->duplicates());
 
+    if (options_.epochs) attitude_.epochs_handed_on = epochs_;
     TrialRun out;
     if (!with_sensor_) {
       report_progress();
@@ -272,13 +279,13 @@ class StreamedRun {
     out.sensor_samples = sensor_->log().samples;
     sensor_.reset();
 
+    out.solved = std::move(solved_);
     std::vector<std::optional<double>> solved_speed;
     {
       const std::vector<std::optional<double>> speed = speed_->finish();
       speed_.reset();
-      for (std::size_t i = 0; i < out.attitude.epochs.size(); ++i) {
-        if (out.attitude.epochs[i].solved) solved_speed.push_back(speed[i]);
-      }
+      solved_speed.reserve(out.solved.size());
+      for (const std::size_t number : out.solved.number) solved_speed.push_back(speed[number - 1]);
     }
     const calibration::SurveyPropagation propagation{{}, out.attitude.geometry.survey_sigma_m, std::move(mean_)};
     detail::complete_comparison(out, samples_, std::move(alignment), &propagation, solved_speed, *survey_.sensor,
@@ -367,14 +374,20 @@ class StreamedRun {
     std::shared_ptr<EpochBlock> b = std::move(in_flight_.front());
     in_flight_.pop_front();
     b->solved.get_future().get();
-    if (attitude_.epochs.empty()) {
+    if (epochs_ == 0) {
       // Room for every epoch at once (one per record of antenna 1, give or take): growing by
       // doubling would hold both copies for a moment.
-      attitude_.epochs.reserve(reserve_for((*antennas_)[0]->estimate_items(antenna1_bytes_)));
-      if (with_sensor_) attitude_.streamed->antenna1_lat_lon_deg.reserve(attitude_.epochs.capacity());
+      const std::size_t room = reserve_for((*antennas_)[0]->estimate_items(antenna1_bytes_));
+      if (!options_.epochs) attitude_.epochs.reserve(room);
+      if (with_sensor_) {
+        solved_.reserve(room);
+        attitude_.streamed->antenna1_lat_lon_deg.reserve(room);
+      }
     }
     for (std::size_t i = 0; i < b->epochs.size(); ++i) {
       attitude::EpochAttitude& e = b->epochs[i];
+      const std::size_t number = ++epochs_;
+      if (with_sensor_) attitude_.streamed->epochs.add(e.time);
       if (with_sensor_ && e.solved) {
         while (true) {
           if (!pending_sample_) pending_sample_ = sensor_->next();
@@ -385,11 +398,25 @@ class StreamedRun {
         const std::size_t index = aligner_->add_epoch(e.time);
         unsettled_.push_back({index, std::move(b->sensitivity[i]), e.attitude});
         settle_ready();
+        solved_.add(e, number);
+        attitude_.streamed->antenna1_lat_lon_deg.push_back(b->antenna1_lat_lon_deg[i]);
       }
-      detail::add_epoch(attitude_, std::move(e));
-      if (with_sensor_) attitude_.streamed->antenna1_lat_lon_deg.push_back(b->antenna1_lat_lon_deg[i]);
+      if (options_.epochs) {
+        detail::count_epoch(attitude_, e, number);
+        hand_on(e);
+      } else {
+        detail::add_epoch(attitude_, std::move(e));
+      }
     }
     report_progress();
+  }
+
+  void hand_on(const attitude::EpochAttitude& e) {
+    try {
+      options_.epochs(e);
+    } catch (...) {
+      throw HandOnFailed{std::current_exception()};
+    }
   }
 
   Time shifted(const attitude::AttitudeSample& s) const { return s.time.plus_seconds(-latency_s_); }
@@ -444,6 +471,8 @@ class StreamedRun {
   std::shared_ptr<EpochBlock> block_;
   std::deque<std::shared_ptr<EpochBlock>> in_flight_;
   AttitudeRun attitude_;
+  std::size_t epochs_ = 0;  // epochs taken from the solvers
+  SolvedEpochs solved_;     // with a sensor
 
   std::unique_ptr<SensorReader> sensor_;
   const attitude::AttitudeSample* pending_sample_ = nullptr;
@@ -469,6 +498,8 @@ TrialRun stream_trial(const io::Survey& survey, const StreamOptions& options) {
     return StreamedRun(survey, options, true).run();
   } catch (const TimesGoBack&) {
   } catch (const InputError&) {
+  } catch (const HandOnFailed& f) {
+    std::rethrow_exception(f.error);
   }
   return run_trial(survey);
 }
@@ -479,6 +510,8 @@ AttitudeRun stream_attitude(const io::Survey& survey, const StreamOptions& optio
     return StreamedRun(survey, options, false).run().attitude;
   } catch (const TimesGoBack&) {
   } catch (const InputError&) {
+  } catch (const HandOnFailed& f) {
+    std::rethrow_exception(f.error);
   }
   return run_attitude(survey);
 }

@@ -4,7 +4,8 @@
 // (its track and data spans from what the streamed run keeps of the logs) byte for byte,
 // whatever the number of solver threads, for every sensor format and for position files with
 // duplicated, junk and missing lines, and for those it hands on to the whole-file run (times
-// going back, an input error).
+// going back, an input error). The same with attitude.csv written as the epochs are solved
+// (stream_trial_into), which keeps none of them.
 
 #include "attcal/trial/trial_stream.hpp"
 
@@ -13,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -30,10 +32,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// What a field check writes that carries its results (report.html without the chart library).
+// What a field check writes that carries its results, but attitude.csv (report.html without the
+// chart library).
+std::string results(const TrialRun& run, const io::Survey& survey) {
+  return report::comparison_csv(run.differences) + trial_summary(run).dump(2) +
+         trial_report_html(run, survey, report::ReportAssets{});
+}
+
+// The same with attitude.csv first.
 std::string outputs(const TrialRun& run, const io::Survey& survey) {
-  return report::attitude_csv(run.attitude.epochs) + report::comparison_csv(run.differences) +
-         trial_summary(run).dump(2) + trial_report_html(run, survey, report::ReportAssets{});
+  return report::attitude_csv(run.attitude.epochs) + results(run, survey);
+}
+
+std::string file_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 sim::Scenario base(double duration_s, double gnss_rate_hz) {
@@ -61,13 +74,36 @@ void write_lines(const fs::path& file, const std::vector<std::string>& lines) {
   for (const std::string& l : lines) out << l << '\n';
 }
 
-void expect_same_as_whole_file_run(const io::Survey& survey) {
-  const std::string expected = outputs(run_trial(survey), survey);
+// stream_trial_into: attitude.csv written as the epochs are solved, none of them kept, and
+// after write_trial_outputs the files the whole-file run writes. Where the streamed run is handed
+// on to the whole-file reading (`handed_on` false), the epochs are kept and attitude.csv is
+// written from them.
+void expect_written_as_whole_file_run(const io::Survey& survey, const TrialRun& whole, bool handed_on) {
+  const fs::path dir = sim::testing::fresh_dir("_into");
+  const TrialRun run = stream_trial_into(survey, dir.string());
+  ASSERT_EQ(run.attitude.epochs_handed_on.has_value(), handed_on);
+  if (handed_on) {
+    EXPECT_TRUE(run.attitude.epochs.empty());
+    EXPECT_EQ(*run.attitude.epochs_handed_on, whole.attitude.epochs.size());
+    EXPECT_EQ(file_text(dir / "attitude.csv"), report::attitude_csv(whole.attitude.epochs));
+  } else {
+    EXPECT_FALSE(fs::exists(dir / "attitude.csv"));  // not a partial one
+  }
+  EXPECT_EQ(results(run, survey), results(whole, survey));
+  write_trial_outputs(run, survey, dir.string(), report::ReportAssets{});
+  EXPECT_EQ(file_text(dir / "attitude.csv"), report::attitude_csv(whole.attitude.epochs));
+  EXPECT_EQ(file_text(dir / "comparison.csv"), report::comparison_csv(whole.differences));
+}
+
+void expect_same_as_whole_file_run(const io::Survey& survey, bool handed_on = true) {
+  const TrialRun whole_trial = run_trial(survey);
+  const std::string expected = outputs(whole_trial, survey);
   for (unsigned threads : {1u, 2u, 3u}) {
     StreamOptions o;
     o.solver_threads = threads;
     EXPECT_EQ(outputs(stream_trial(survey, o), survey), expected) << threads << " solver threads";
   }
+  expect_written_as_whole_file_run(survey, whole_trial, handed_on);
   const AttitudeRun whole = run_attitude(survey);
   const AttitudeRun streamed = stream_attitude(survey);
   EXPECT_EQ(report::attitude_csv(streamed.epochs), report::attitude_csv(whole.epochs));
@@ -116,7 +152,7 @@ TEST(StreamTrial, APositionFileWhoseTimesGoBackIsSortedAsTheWholeFileRunSortsIt)
     std::swap(lines[lines.size() / 2], lines[lines.size() / 2 + 3]);
     write_lines(file, lines);
   });
-  expect_same_as_whole_file_run(survey);
+  expect_same_as_whole_file_run(survey, false);
 }
 
 TEST(StreamTrial, AnInputErrorIsTheWholeFileRunsError) {
@@ -137,6 +173,30 @@ TEST(StreamTrial, AnInputErrorIsTheWholeFileRunsError) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), expected);
   }
+  const fs::path dir = sim::testing::fresh_dir("_into");
+  try {
+    stream_trial_into(survey, dir.string());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), expected);
+  }
+  EXPECT_FALSE(fs::exists(dir / "attitude.csv"));  // no partial file is left
+}
+
+TEST(StreamTrial, AnErrorOfWhatTheEpochsAreHandedToEndsTheRun) {
+  const io::Survey survey = simulated(base(60.0, 5.0));
+  StreamOptions o;
+  std::size_t handed = 0;
+  o.epochs = [&handed](const attitude::EpochAttitude&) {
+    if (++handed == 100) throw InputError("out/attitude.csv", 0, "cannot write");
+  };
+  try {
+    stream_trial(survey, o);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "out/attitude.csv: cannot write");
+  }
+  EXPECT_EQ(handed, 100u);  // not run again from the whole files
 }
 
 TEST(StreamTrial, ProgressEndsWithEveryInputByteRead) {

@@ -8,6 +8,8 @@
 /// a-priori standard deviations in arc seconds; rejected epochs have empty numbers and the
 /// reason as status.
 
+#include <fmt/format.h>
+
 #include <span>
 #include <string>
 
@@ -15,6 +17,22 @@
 #include "attcal/report/text_sink.hpp"
 
 namespace attcal::report {
+
+/// The file row by row, as the epochs come (a streamed run hands them on as they are solved):
+/// the header at construction, then one row per add(); the text goes to `write` in pieces of
+/// about kTextPieceBytes, the last of them at finish().
+class AttitudeCsvWriter {
+ public:
+  explicit AttitudeCsvWriter(TextSink write);
+  /// The next epoch's row (epochs in time order).
+  void add(const attitude::EpochAttitude& e);
+  /// Hands on what is left; call once, after the last add().
+  void finish();
+
+ private:
+  TextSink write_;
+  fmt::memory_buffer out_;
+};
 
 /// The whole file, handed to `write` in pieces of about kTextPieceBytes as it is formatted.
 void write_attitude_csv(std::span<const attitude::EpochAttitude> epochs, const TextSink& write);

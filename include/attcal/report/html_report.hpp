@@ -21,13 +21,14 @@
 ///
 /// Times are GPST, drawn as clock time on the GPST calendar.
 
+#include <Eigen/Core>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 
-#include "attcal/attitude/epoch_attitude.hpp"
 #include "attcal/calibration/comparison.hpp"
+#include "attcal/calibration/gnss_series.hpp"
 #include "attcal/io/survey.hpp"
 #include "attcal/report/report_assets.hpp"
 #include "attcal/time/time.hpp"
@@ -54,7 +55,9 @@ struct HtmlReportInput {
   const io::Survey& survey;
   const nlohmann::json& summary;  ///< summary.json of the run, as written
   const calibration::Comparison& comparison;
-  std::span<const attitude::EpochAttitude> gnss;              ///< every GNSS epoch, time order
+  const DataSpan& epochs;                                     ///< every GNSS epoch
+  const calibration::GnssSeries& solved;                      ///< the solved GNSS epochs, time order
+  std::span<const Eigen::Vector3d> solved_sd_rad;             ///< their sd of heading, pitch, roll, radians
   std::span<const calibration::EpochDifference> differences;  ///< every compared epoch, time order
   std::span<const TrackPoint> track;                          ///< one per difference
   std::span<const DataSpan> spans;

@@ -36,8 +36,9 @@ struct RecordSpan {
 /// What report.html draws of the position logs, kept by a streamed run with a sensor to compare.
 struct StreamedPositions {
   std::vector<RecordSpan> spans;  ///< per antenna, survey order; duplicates included
-  /// Antenna 1's record of each epoch of AttitudeRun::epochs (same order), geodetic latitude and
-  /// longitude, degrees; NaN where the epoch has no record of antenna 1.
+  RecordSpan epochs;              ///< every GNSS epoch, kept or handed on (AttitudeRun::epochs_handed_on)
+  /// Antenna 1's record of each solved epoch (TrialRun::solved, same order), geodetic latitude
+  /// and longitude, degrees.
   std::vector<Eigen::Vector2d> antenna1_lat_lon_deg;
 };
 
@@ -45,7 +46,10 @@ struct AttitudeRun {
   AntennaGeometry geometry;
   std::vector<io::PositionLog> positions;          ///< one per antenna, survey order
   std::vector<RejectionTally> duplicate_records;   ///< per antenna: records in an epoch twice
-  std::vector<attitude::EpochAttitude> epochs;     ///< one per GNSS epoch, time order
+  std::vector<attitude::EpochAttitude> epochs;     ///< one per GNSS epoch, time order (unless handed on)
+  /// A streamed run given StreamOptions::epochs (trial_stream.hpp): how many epochs it handed on
+  /// as they were solved instead of keeping them, `epochs` then empty; nullopt where they are kept.
+  std::optional<std::size_t> epochs_handed_on;
   RejectionTally rejected_epochs;                  ///< epochs without attitude, by reason
   RejectionTally excluded_antennas;                ///< solved epochs that lost an antenna to data snooping
   std::size_t solved = 0;

@@ -3,15 +3,39 @@
 /// @file
 /// Writing a run's files into its output folder (created when missing).
 
+#include <cstdio>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "attcal/report/report_assets.hpp"
 #include "attcal/report/text_sink.hpp"
 #include "attcal/trial/attitude_run.hpp"
 #include "attcal/trial/trial_run.hpp"
+#include "attcal/trial/trial_stream.hpp"
 
 namespace attcal::trial {
+
+/// An output file written piece by piece (report/text_sink.hpp), the folder created when missing.
+/// A file not committed (a run that stopped on an error) is removed, so that no output is left
+/// half written. Throws InputError naming the path when it cannot create or write it.
+class OutputFile {
+ public:
+  OutputFile(const std::string& dir, const std::string& name);
+  ~OutputFile();
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  /// Writes the pieces handed to it; valid while the file is open.
+  const report::TextSink& sink() const { return sink_; }
+  /// Flushes and closes the file, keeping it.
+  void commit();
+
+ private:
+  std::string path_;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_;
+  report::TextSink sink_;
+};
 
 /// Writes `text` to dir/name; throws InputError naming the path when it cannot.
 void write_output_file(const std::string& dir, const std::string& name, const std::string& text);
@@ -37,9 +61,18 @@ std::string trial_report_markdown(const TrialRun& run, const io::Survey& survey)
 /// `assets` from report::read_report_assets.
 std::string trial_report_html(const TrialRun& run, const io::Survey& survey, const report::ReportAssets& assets);
 
-/// attitude.csv, comparison.csv, summary.json, report.md with its figures (figures/*.svg,
-/// report/trial_figures.hpp) and report.html of a field check; from
-/// raw GNSS also the baselines' files (baseline_outputs.hpp).
+/// stream_trial (trial_stream.hpp) writing dir/attitude.csv as the epochs are solved
+/// (StreamOptions::epochs, `options`' own replaced), so that the run keeps only a compact record
+/// of them; write_trial_outputs then writes the other files. Where the run was handed on to the
+/// whole-file reading it kept its epochs, and write_trial_outputs writes attitude.csv from them.
+/// Throws what stream_trial throws, and InputError when the file cannot be written; no
+/// attitude.csv is left then.
+TrialRun stream_trial_into(const io::Survey& survey, const std::string& dir, StreamOptions options = {});
+
+/// attitude.csv (unless the run handed its epochs on: AttitudeRun::epochs_handed_on),
+/// comparison.csv, summary.json, report.md with its figures (figures/*.svg,
+/// report/trial_figures.hpp) and report.html of a field check; from raw GNSS also the baselines'
+/// files (baseline_outputs.hpp).
 void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const std::string& dir,
                          const report::ReportAssets& assets);
 

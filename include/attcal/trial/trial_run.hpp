@@ -13,6 +13,7 @@
 #include "attcal/calibration/alignment.hpp"
 #include "attcal/calibration/comparison.hpp"
 #include "attcal/calibration/error_bins.hpp"
+#include "attcal/calibration/gnss_series.hpp"
 #include "attcal/calibration/sensor_diagnostics.hpp"
 #include "attcal/calibration/sounding_uncertainty.hpp"
 #include "attcal/io/sensor_log.hpp"
@@ -24,8 +25,23 @@
 
 namespace attcal::trial {
 
+/// What a field check keeps of its solved GNSS epochs for the comparison, the diagnostics and
+/// report.html, in time order: also what is left of them where a streamed run handed the epochs
+/// themselves on (AttitudeRun::epochs_handed_on).
+struct SolvedEpochs {
+  calibration::GnssSeries series;       ///< GPST, marine attitude, radians
+  std::vector<Eigen::Vector3d> sd_rad;  ///< a-priori standard deviations of heading, pitch, roll, radians
+  std::vector<std::size_t> number;      ///< 1-based among all the GNSS epochs
+
+  /// Appends solved epoch `e`, the run's epoch `number`.
+  void add(const attitude::EpochAttitude& e, std::size_t number);
+  void reserve(std::size_t epochs);
+  std::size_t size() const { return number.size(); }
+};
+
 struct TrialRun {
   AttitudeRun attitude;
+  SolvedEpochs solved;
   io::SensorLog sensor;  ///< as read; sample times on the sensor's own scale
   /// A streamed run (trial_stream.hpp), whose sensor log keeps its accounting without its
   /// samples: how many there were and their first and last times, on the sensor's own scale.

@@ -4,7 +4,8 @@
 /// The field check with its inputs streamed: every position file and the sensor log read block
 /// by block on a thread of its own, the antennas' records merged by time into epochs, the epochs
 /// solved in blocks on every core, and the sensor aligned to them as they come out, in epoch
-/// order. Memory grows with the GNSS epochs kept for the outputs, and with the sensor's samples,
+/// order. Memory grows with the GNSS epochs kept for the outputs (a compact record of the solved
+/// ones where StreamOptions::epochs takes the epochs themselves), and with the sensor's samples,
 /// which the latency and misalignment diagnostics re-align at other latencies (about 48 bytes
 /// each), never with the size of the position files.
 ///
@@ -38,6 +39,13 @@ struct StreamOptions {
   std::function<void(const StreamProgress&)> progress;
   /// Threads solving epochs; 0: one per hardware thread.
   unsigned solver_threads = 0;
+  /// When set, each GNSS epoch is handed to it on the calling thread as soon as it is solved, in
+  /// time order, and the run does not keep it: AttitudeRun::epochs stays empty and
+  /// epochs_handed_on counts them (an attitude.csv written as the run goes, stream_trial_into in
+  /// outputs.hpp). An exception it throws ends the run. Where the run is handed on to the
+  /// whole-file reading (above), the epochs handed on so far are not the run's: its result then
+  /// keeps its epochs, epochs_handed_on empty.
+  std::function<void(const attitude::EpochAttitude&)> epochs;
 };
 
 /// run_trial, streamed. Throws what run_trial throws.
