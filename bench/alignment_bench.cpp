@@ -80,9 +80,10 @@ void BM_AlignmentCursorPerEpoch(benchmark::State& state) {
        t = Time(t.ns() + kEpochStepNs, TimeScale::gpst)) {
     epochs.push_back(t);
   }
+  const std::vector<SensorAngles> angles = sensor_angles(s);
   double sink = 0.0;
   for (auto _ : state) {
-    AlignmentCursor cursor(s, AlignOptions{});
+    AlignmentCursor cursor(angles, AlignOptions{});
     for (const Time& t : epochs) {
       if (const std::optional<AlignedSample> a = cursor.at(t)) sink += a->pitch_rad;
     }

@@ -15,8 +15,19 @@ namespace {
 double lerp(double a, double b, double f) { return a + f * (b - a); }
 
 // The sample itself, at an epoch that falls on its time (a NaN heading stays NaN).
-AlignedSample take(const attitude::AttitudeSample& s, const Time& t) {
+template <typename Sample>
+AlignedSample take(const Sample& s, const Time& t) {
   return {t, wrap_two_pi(s.heading_rad), s.pitch_rad, s.roll_rad};
+}
+
+// Interpolation between samples a at a_ns and b at b_ns (a_ns <= t.ns() <= b_ns, a_ns < b_ns).
+template <typename Sample>
+AlignedSample interpolate_at(const Sample& a, std::int64_t a_ns, const Sample& b, std::int64_t b_ns, const Time& t) {
+  // Fractions from whole nanoseconds: exact differences, one rounding in the division.
+  const double f = static_cast<double>(t.ns() - a_ns) / static_cast<double>(b_ns - a_ns);
+  // NaN in either end propagates through the arithmetic to that angle alone.
+  return {t, wrap_two_pi(a.heading_rad + f * wrap_pi(b.heading_rad - a.heading_rad)),
+          lerp(a.pitch_rad, b.pitch_rad, f), lerp(a.roll_rad, b.roll_rad, f)};
 }
 
 // The options, once checked (InputError when invalid).
@@ -51,11 +62,14 @@ bool AlignOptions::is_valid(std::string* why) const {
 
 AlignedSample interpolate(const attitude::AttitudeSample& a, const attitude::AttitudeSample& b, const Time& t) {
   assert(!earlier(t, a.time) && !earlier(b.time, t) && earlier(a.time, b.time));
-  // Fractions from whole nanoseconds: exact differences, one rounding in the division.
-  const double f = static_cast<double>(t.ns() - a.time.ns()) / static_cast<double>(b.time.ns() - a.time.ns());
-  // NaN in either end propagates through the arithmetic to that angle alone.
-  return {t, wrap_two_pi(a.heading_rad + f * wrap_pi(b.heading_rad - a.heading_rad)),
-          lerp(a.pitch_rad, b.pitch_rad, f), lerp(a.roll_rad, b.roll_rad, f)};
+  return interpolate_at(a, a.time.ns(), b, b.time.ns(), t);
+}
+
+std::vector<SensorAngles> sensor_angles(std::span<const attitude::AttitudeSample> samples) {
+  std::vector<SensorAngles> out;
+  out.reserve(samples.size());
+  for (const attitude::AttitudeSample& s : samples) out.push_back(sensor_angles(s));
+  return out;
 }
 
 SensorAligner::SensorAligner(const AlignOptions& options) : options_(valid(options)) {}
@@ -134,14 +148,14 @@ Alignment SensorAligner::finish() {
   return std::exchange(result_, Alignment{});
 }
 
-AlignmentCursor::AlignmentCursor(std::span<const attitude::AttitudeSample> sensor, const AlignOptions& options)
+AlignmentCursor::AlignmentCursor(std::span<const SensorAngles> sensor, const AlignOptions& options)
     : sensor_(sensor),
       options_(valid(options)),
       shift_ns_(std::llround(-options.latency_s * 1e9)) {}  // as Time::plus_seconds(-latency_s)
 
 std::size_t AlignmentCursor::next_kept(std::size_t i) const {
   std::size_t j = i + 1;
-  while (j < sensor_.size() && sensor_[j].time.ns() <= sensor_[i].time.ns()) ++j;
+  while (j < sensor_.size() && sensor_[j].ns <= sensor_[i].ns) ++j;
   return j;
 }
 
@@ -158,15 +172,13 @@ std::optional<AlignedSample> AlignmentCursor::at(const Time& t, std::string_view
   if (shifted_ns(after_) == t.ns()) return take(sensor_[after_], t);
   if (before_ == kNone) return fail(kOutsideSensorSpan);
   if (gap_exceeds_limit(options_, shifted_ns(before_), shifted_ns(after_))) return fail(kSensorGap);
-  attitude::AttitudeSample a = sensor_[before_], b = sensor_[after_];
-  a.time = Time(shifted_ns(before_), a.time.scale());
-  b.time = Time(shifted_ns(after_), b.time.scale());
-  return interpolate(a, b, t);
+  return interpolate_at(sensor_[before_], shifted_ns(before_), sensor_[after_], shifted_ns(after_), t);
 }
 
 Alignment align(std::span<const Time> gnss_epochs, std::span<const attitude::AttitudeSample> sensor,
                 const AlignOptions& options) {
-  AlignmentCursor cursor(sensor, options);
+  const std::vector<SensorAngles> angles = sensor_angles(sensor);
+  AlignmentCursor cursor(angles, options);
   // Every time on the scale of the first one (used only when there is a first one).
   const TimeScale scale = !gnss_epochs.empty() ? gnss_epochs.front().scale()
                           : !sensor.empty()    ? sensor.front().time.scale()
@@ -197,6 +209,20 @@ Alignment align(std::span<const Time> gnss_epochs, std::span<const attitude::Att
     std::string_view why;
     out.at_epoch[k] = cursor.at(t, &why);
     if (!out.at_epoch[k]) out.epochs_unaligned.add(why, k + 1);
+  }
+  return out;
+}
+
+std::vector<std::optional<AlignedSample>> aligned_at(std::span<const Time> gnss_epochs,
+                                                     std::span<const SensorAngles> sensor, const AlignOptions& options) {
+  AlignmentCursor cursor(sensor, options);
+  std::vector<std::optional<AlignedSample>> out(gnss_epochs.size());
+  std::optional<std::int64_t> latest_epoch_ns;
+  for (std::size_t k = 0; k < gnss_epochs.size(); ++k) {
+    const Time& t = gnss_epochs[k];
+    if (latest_epoch_ns && t.ns() < *latest_epoch_ns) continue;  // as align(): not aligned
+    latest_epoch_ns = t.ns();
+    out[k] = cursor.at(t);
   }
   return out;
 }

@@ -13,11 +13,9 @@ Eigen::Vector3d attitude_difference(const AlignedSample& s, const attitude::Mari
   return {wrap_pi(s.heading_rad - g.heading_rad), s.pitch_rad - g.pitch_rad, s.roll_rad - g.roll_rad};
 }
 
-AlignedSeries align_series(const GnssSeries& series, std::span<const attitude::AttitudeSample> sensor,
-                           const AlignOptions& options) {
-  Alignment a = align(series.time, sensor, options);
+AlignedSeries align_series(const GnssSeries& series, std::span<const SensorAngles> sensor, const AlignOptions& options) {
   AlignedSeries out;
-  out.sensor = std::move(a.at_epoch);
+  out.sensor = aligned_at(series.time, sensor, options);
   out.difference.assign(series.size(), Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
   for (std::size_t k = 0; k < series.size(); ++k) {
     if (out.sensor[k]) out.difference[k] = attitude_difference(*out.sensor[k], series.attitude[k]);

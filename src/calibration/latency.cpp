@@ -46,7 +46,7 @@ AngleSums angle_sums(std::span<const Eigen::Vector3d> difference, std::span<cons
 // is aligned at all of `at` before the next, so that the samples near it, which each of the
 // shifted alignments reads, come from memory once per walk instead of once per shift; each
 // shift's sums add the same terms in the same order as a walk of its own.
-std::vector<double> pooled_correlations(const GnssSeries& series, std::span<const attitude::AttitudeSample> sensor,
+std::vector<double> pooled_correlations(const GnssSeries& series, std::span<const SensorAngles> sensor,
                                         std::span<const AlignOptions> at) {
   const auto gnss_angle = [&](std::size_t k, int a) {
     return a == 0 ? series.attitude[k].pitch_rad : series.attitude[k].roll_rad;
@@ -185,7 +185,7 @@ LatencyFit fit_latency(const GnssSeries& series, std::span<const Eigen::Vector3d
   return fit;
 }
 
-LatencyEstimate estimate_latency(const GnssSeries& series, std::span<const attitude::AttitudeSample> sensor,
+LatencyEstimate estimate_latency(const GnssSeries& series, std::span<const SensorAngles> sensor,
                                  const AlignOptions& configured, const LatencyOptions& options) {
   std::string why;
   if (!configured.is_valid(&why)) throw InputError("latency estimate: " + why);

@@ -41,7 +41,7 @@ double SensitivityMean::systematic_sd(int a, double sigma_m) const {
   return sigma_m * (sum_[a] / static_cast<double>(n_[a])).norm();
 }
 
-SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::span<const attitude::AttitudeSample> sensor,
+SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::span<const SensorAngles> sensor,
                                   const AlignOptions& configured, const SurveyPropagation* survey) {
   SensorDiagnostics out;
   const TimeGrid grid = time_grid(series.time);
@@ -51,7 +51,7 @@ SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::span<const atti
   AlignOptions corrected = configured;
   if (out.latency.ok) corrected.latency_s += out.latency.estimate_s;
   // The misalignment needs the sensor at the epochs alone, not the differences.
-  out.misalignment = estimate_misalignment(series.attitude, align(series.time, sensor, corrected).at_epoch, grid.index);
+  out.misalignment = estimate_misalignment(series.attitude, aligned_at(series.time, sensor, corrected), grid.index);
 
   const AlignedSeries at_configured = align_series(series, sensor, configured);
   AngleUncertainty* rows[3] = {&out.uncertainty.heading, &out.uncertainty.pitch, &out.uncertainty.roll};

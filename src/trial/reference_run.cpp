@@ -154,7 +154,7 @@ ReferenceRun compare_with_reference(io::SensorLog sensor, io::SensorLog referenc
   run.sensor_lines.rejected.merge(alignment.samples_skipped);
   run.reference_lines = input_account("reference", run.reference, reference_dropped);
 
-  run.diagnostics = calibration::diagnose_sensor(series, samples, align_options, nullptr);
+  run.diagnostics = calibration::diagnose_sensor(series, calibration::sensor_angles(samples), align_options, nullptr);
   return run;
 }
 

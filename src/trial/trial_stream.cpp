@@ -426,7 +426,7 @@ class StreamedRun {
   void push_sample(const attitude::AttitudeSample& s) {
     if (samples_.empty()) samples_.reserve(reserve_for(sensor_->estimate_items(sensor_bytes_)));
     aligner_->push(s);
-    samples_.push_back(s);
+    samples_.push_back(calibration::sensor_angles(s));
     settle_ready();
   }
 
@@ -477,7 +477,7 @@ class StreamedRun {
   std::unique_ptr<SensorReader> sensor_;
   const attitude::AttitudeSample* pending_sample_ = nullptr;
   std::optional<calibration::SensorAligner> aligner_;
-  std::vector<attitude::AttitudeSample> samples_;  // on GPST, for the diagnostics
+  std::vector<calibration::SensorAngles> samples_;  // on GPST, for the diagnostics
   std::deque<Unsettled> unsettled_;
   calibration::SensitivityMean mean_;
 };

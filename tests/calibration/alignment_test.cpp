@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -274,7 +275,7 @@ TEST(Alignment, InvalidOptionsAreRejected) {
 
 TEST(Alignment, TheCursorGivesWhatAnAlignerFedEveryEpochFirstGives) {
   // An irregular log against the streaming aligner fed as align() once was: every epoch, then
-  // every sample. Gaps over max_gap_s, samples repeated and out of order, epochs repeated, out of
+  // every sample; align() and aligned_at() (the samples as SensorAngles) alike. Gaps over max_gap_s, samples repeated and out of order, epochs repeated, out of
   // order, on a sample's (shifted) time, before the first and after the last sample, a latency
   // that is no whole number of sample periods.
   const Motion m{[](double s) { return deg_to_rad(170.0 + 25.0 * std::sin(0.7 * s)); },
@@ -300,14 +301,21 @@ TEST(Alignment, TheCursorGivesWhatAnAlignerFedEveryEpochFirstGives) {
   for (const AttitudeSample& s : sensor) aligner.push(s);
   const Alignment reference = aligner.finish();
   const Alignment walked = align(gnss, sensor, options);
+  // The diagnostics' re-alignment of the same samples kept compactly.
+  const std::vector<std::optional<AlignedSample>> compact = aligned_at(gnss, sensor_angles(sensor), options);
 
   ASSERT_EQ(walked.at_epoch.size(), reference.at_epoch.size());
+  ASSERT_EQ(compact.size(), reference.at_epoch.size());
   for (std::size_t i = 0; i < gnss.size(); ++i) {
     ASSERT_EQ(walked.at_epoch[i].has_value(), reference.at_epoch[i].has_value()) << "epoch " << i;
+    ASSERT_EQ(compact[i].has_value(), reference.at_epoch[i].has_value()) << "epoch " << i;
     if (!reference.at_epoch[i]) continue;
-    EXPECT_EQ(walked.at_epoch[i]->heading_rad, reference.at_epoch[i]->heading_rad) << i;
-    EXPECT_EQ(walked.at_epoch[i]->pitch_rad, reference.at_epoch[i]->pitch_rad) << i;
-    EXPECT_EQ(walked.at_epoch[i]->roll_rad, reference.at_epoch[i]->roll_rad) << i;
+    for (const std::optional<AlignedSample>* a : {&walked.at_epoch[i], &compact[i]}) {
+      EXPECT_EQ((*a)->time, reference.at_epoch[i]->time) << i;
+      EXPECT_EQ((*a)->heading_rad, reference.at_epoch[i]->heading_rad) << i;
+      EXPECT_EQ((*a)->pitch_rad, reference.at_epoch[i]->pitch_rad) << i;
+      EXPECT_EQ((*a)->roll_rad, reference.at_epoch[i]->roll_rad) << i;
+    }
   }
   for (const RejectionTally* t : {&walked.epochs_unaligned, &walked.samples_skipped}) EXPECT_GT(t->total(), 0U);
   for (const std::string_view reason : {kSensorGap, kOutsideSensorSpan, kEpochTimeNotIncreasing}) {

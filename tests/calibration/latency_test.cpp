@@ -45,7 +45,7 @@ TEST(Latency, RecoversTauAndBiasesOnSyntheticMotion) {
     e.noise_rad = {arcsec_to_rad(180.0), arcsec_to_rad(36.0), arcsec_to_rad(36.0)};
     const auto sensor = testing::sensor_log(300.0, 0.03, e, 2);
     AlignOptions configured;
-    const LatencyEstimate est = estimate_latency(gnss, sensor, configured);
+    const LatencyEstimate est = estimate_latency(gnss, sensor_angles(sensor), configured);
     ASSERT_TRUE(est.ok) << est.why;
     // Per epoch, tau is measured to about sigma / rms rate ~ 45" / 5000"/s ~ 10 ms; over 1500
     // epochs and two moving angles the sd is a few tenths of a ms: 1 ms is over 3 sd.
@@ -69,7 +69,7 @@ TEST(Latency, TheConfiguredLatencyIsTheKnownPart) {
   const auto sensor = testing::sensor_log(200.0, 0.03, e, 4);
   AlignOptions configured;
   configured.latency_s = 0.1;
-  const LatencyEstimate est = estimate_latency(gnss, sensor, configured);
+  const LatencyEstimate est = estimate_latency(gnss, sensor_angles(sensor), configured);
   ASSERT_TRUE(est.ok) << est.why;
   EXPECT_NEAR(est.estimate_s, 0.05, 1e-3);
 }
@@ -82,11 +82,11 @@ TEST(Latency, OneFitIsBiasedByTheRatesButTheIterationIsNot) {
   e.tau_s = 0.2;
   e.noise_rad = {arcsec_to_rad(30.0), arcsec_to_rad(20.0), arcsec_to_rad(20.0)};
   const auto sensor = testing::sensor_log(600.0, 0.03, e, 6);
-  const AlignedSeries aligned = align_series(gnss, sensor, AlignOptions{});
+  const AlignedSeries aligned = align_series(gnss, sensor_angles(sensor), AlignOptions{});
   const LatencyFit one = fit_latency(gnss, aligned.difference, attitude_rates(gnss));
   ASSERT_TRUE(one.ok);
   EXPECT_GT(one.tau_s, 0.21);
-  const LatencyEstimate est = estimate_latency(gnss, sensor, AlignOptions{});
+  const LatencyEstimate est = estimate_latency(gnss, sensor_angles(sensor), AlignOptions{});
   ASSERT_TRUE(est.ok) << est.why;
   EXPECT_NEAR(est.estimate_s, 0.2, 2e-3) << "sd " << est.sd_s;
   EXPECT_GT(est.iterations, 2);
@@ -107,7 +107,7 @@ TEST(Latency, NoMotionIsNotAnEstimate) {
     s.roll_rad = 0.02;
     sensor.push_back(s);
   }
-  const LatencyEstimate est = estimate_latency(gnss, sensor, AlignOptions{});
+  const LatencyEstimate est = estimate_latency(gnss, sensor_angles(sensor), AlignOptions{});
   EXPECT_FALSE(est.ok);
   EXPECT_FALSE(est.why.empty());
 }

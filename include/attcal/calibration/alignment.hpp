@@ -38,6 +38,7 @@
 /// sensor's rate or the length of its log.
 
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <limits>
 #include <optional>
@@ -92,6 +93,24 @@ struct Alignment {
 /// Interpolation of two sensor samples at time t (the rule above), t_a <= t <= t_b and
 /// t_a < t_b, all on one scale; the samples' times are taken as given (latency already applied).
 AlignedSample interpolate(const attitude::AttitudeSample& a, const attitude::AttitudeSample& b, const Time& t);
+
+/// A sensor sample as the re-alignments read it: its stamp, nanoseconds on the samples' one
+/// scale (as logged, no latency applied), and its marine angles, radians, NaN where absent.
+/// 32 bytes against AttitudeSample's 48: the form in which a field check keeps every sample for
+/// the diagnostics, which re-align the sensor at other latencies.
+struct SensorAngles {
+  std::int64_t ns = 0;
+  double heading_rad = std::numeric_limits<double>::quiet_NaN();
+  double pitch_rad = std::numeric_limits<double>::quiet_NaN();
+  double roll_rad = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// A sample's stamp and angles.
+inline SensorAngles sensor_angles(const attitude::AttitudeSample& s) {
+  return {s.time.ns(), s.heading_rad, s.pitch_rad, s.roll_rad};
+}
+/// Every sample's, in the same order.
+std::vector<SensorAngles> sensor_angles(std::span<const attitude::AttitudeSample> samples);
 
 /// Streaming alignment. Feed the GNSS epoch times in order with add_epoch and the sensor samples
 /// in stamp order with push, interleaved in any way that adds each epoch before the SECOND sensor
@@ -158,21 +177,22 @@ class SensorAligner {
 /// at a time by the rules above, storing nothing: what align() is made of, and the diagnostics'
 /// re-alignments at other latencies. A sample not later than the last one kept is passed over,
 /// as SensorAligner skips it (the latency shifts every stamp alike, so the samples kept do not
-/// depend on it). Epochs and samples on one scale (align() checks; the cursor does not).
+/// depend on it). Epochs and samples on one scale (align() checks; the cursor cannot: the
+/// samples carry no scale).
 class AlignmentCursor {
  public:
   /// `sensor` must outlive the cursor. Throws InputError when the options are invalid.
-  AlignmentCursor(std::span<const attitude::AttitudeSample> sensor, const AlignOptions& options);
+  AlignmentCursor(std::span<const SensorAngles> sensor, const AlignOptions& options);
 
   /// The sensor at epoch t, t not earlier than the previous call's; nullopt where the epoch is not
   /// aligned, with the reason (kSensorGap, kOutsideSensorSpan) in *why when given.
   std::optional<AlignedSample> at(const Time& t, std::string_view* why = nullptr);
 
  private:
-  std::int64_t shifted_ns(std::size_t i) const { return sensor_[i].time.ns() + shift_ns_; }
+  std::int64_t shifted_ns(std::size_t i) const { return sensor_[i].ns + shift_ns_; }
   std::size_t next_kept(std::size_t i) const;
 
-  std::span<const attitude::AttitudeSample> sensor_;
+  std::span<const SensorAngles> sensor_;
   AlignOptions options_;
   std::int64_t shift_ns_ = 0;  // added to each stamp: -latency_s, as SensorAligner::push applies it
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
@@ -187,5 +207,12 @@ class AlignmentCursor {
 /// when the options are invalid.
 Alignment align(std::span<const Time> gnss_epochs, std::span<const attitude::AttitudeSample> sensor,
                 const AlignOptions& options);
+
+/// The sensor at each GNSS epoch, in the order given (Alignment::at_epoch of align() for the
+/// same samples), nullopt where not aligned: the diagnostics' re-alignment of samples kept as
+/// SensorAngles, on the epochs' scale, in stamp order (an epoch earlier than one before it is
+/// not aligned, as in align()). Throws InputError when the options are invalid.
+std::vector<std::optional<AlignedSample>> aligned_at(std::span<const Time> gnss_epochs,
+                                                     std::span<const SensorAngles> sensor, const AlignOptions& options);
 
 }  // namespace attcal::calibration

@@ -39,9 +39,8 @@ struct AlignedSeries {
 Eigen::Vector3d attitude_difference(const AlignedSample& sensor, const attitude::MarineAttitude& gnss);
 
 /// Aligns the sensor (stamps on the series' scale, in stamp order) to the series with `options`
-/// (its latency_s is the one tried) and differences it. Throws as align() does.
-AlignedSeries align_series(const GnssSeries& series, std::span<const attitude::AttitudeSample> sensor,
-                           const AlignOptions& options);
+/// (its latency_s is the one tried) and differences it. Throws as aligned_at() does.
+AlignedSeries align_series(const GnssSeries& series, std::span<const SensorAngles> sensor, const AlignOptions& options);
 
 /// Angular rates of the GNSS attitude by central differences (rad/s, marine angles: heading
 /// rate clockwise positive), at each epoch of the series:

@@ -63,7 +63,7 @@ struct SensorDiagnostics {
 
 /// Runs the three diagnostics. sensor: stamps on the series' scale, in stamp order; configured:
 /// the survey's latency_s and max_gap_s; survey: nullptr when the propagation is not known.
-SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::span<const attitude::AttitudeSample> sensor,
+SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::span<const SensorAngles> sensor,
                                   const AlignOptions& configured, const SurveyPropagation* survey);
 
 }  // namespace attcal::calibration

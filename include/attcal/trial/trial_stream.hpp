@@ -6,8 +6,8 @@
 /// solved in blocks on every core, and the sensor aligned to them as they come out, in epoch
 /// order. Memory grows with the GNSS epochs kept for the outputs (a compact record of the solved
 /// ones where StreamOptions::epochs takes the epochs themselves), and with the sensor's samples,
-/// which the latency and misalignment diagnostics re-align at other latencies (about 48 bytes
-/// each), never with the size of the position files.
+/// which the latency and misalignment diagnostics re-align at other latencies (32 bytes
+/// each, calibration::SensorAngles), never with the size of the position files.
 ///
 /// The results are exactly those of run_trial and run_attitude (same epochs, numbers and
 /// accounting; the output order never depends on the threads), except that the position logs
