@@ -136,11 +136,12 @@ ErrorBins bin_errors(std::span<const EpochDifference> differences, const GnssSer
                              of_difference([](const EpochDifference& d) { return rad_to_deg(d.gnss.heading_rad); }),
                              differences, grid_index);
   {
-    const std::vector<std::optional<Eigen::Vector3d>> rates = attitude_rates(series);
+    const double limit_ns = rate_spacing_limit_ns(series);
     out.turn_rate = bin_variable("turn_rate", "deg/s", o.turn_rate_width_deg_s, false,
                                  at_series([&](std::size_t j) -> std::optional<double> {
-                                   if (!rates[j]) return std::nullopt;
-                                   return std::abs(rad_to_deg((*rates[j])[0]));
+                                   const std::optional<Eigen::Vector3d> rate = attitude_rate(series, j, limit_ns);
+                                   if (!rate) return std::nullopt;
+                                   return std::abs(rad_to_deg((*rate)[0]));
                                  }),
                                  differences, grid_index);
   }

@@ -13,36 +13,45 @@ Eigen::Vector3d attitude_difference(const AlignedSample& s, const attitude::Mari
   return {wrap_pi(s.heading_rad - g.heading_rad), s.pitch_rad - g.pitch_rad, s.roll_rad - g.roll_rad};
 }
 
-AlignedSeries align_series(const GnssSeries& series, std::span<const SensorAngles> sensor, const AlignOptions& options) {
-  AlignedSeries out;
-  out.sensor = aligned_at(series.time, sensor, options);
-  out.difference.assign(series.size(), Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+std::vector<Eigen::Vector3d> aligned_differences(const GnssSeries& series, std::span<const SensorAngles> sensor,
+                                                 const AlignOptions& options) {
+  AlignmentCursor cursor(sensor, options);
+  std::vector<Eigen::Vector3d> out(series.size(), Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
   for (std::size_t k = 0; k < series.size(); ++k) {
-    if (out.sensor[k]) out.difference[k] = attitude_difference(*out.sensor[k], series.attitude[k]);
+    if (const std::optional<AlignedSample> s = cursor.at(series.time[k])) out[k] = attitude_difference(*s, series.attitude[k]);
   }
   return out;
 }
 
-std::vector<std::optional<Eigen::Vector3d>> attitude_rates(const GnssSeries& series) {
+double rate_spacing_limit_ns(const GnssSeries& series) {
   const std::size_t n = series.size();
-  std::vector<std::optional<Eigen::Vector3d>> rates(n);
-  if (n < 3) return rates;
+  if (n < 3) return std::numeric_limits<double>::quiet_NaN();
   std::vector<std::int64_t> steps;
+  steps.reserve(n - 1);
   for (std::size_t k = 1; k < n; ++k) steps.push_back(series.time[k].ns() - series.time[k - 1].ns());
-  std::vector<std::int64_t> sorted = steps;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
-  const double limit_ns = 1.5 * static_cast<double>(sorted[sorted.size() / 2]);
-  for (std::size_t k = 1; k + 1 < n; ++k) {
-    const std::int64_t before = steps[k - 1], after = steps[k];
-    if (before <= 0 || after <= 0 || static_cast<double>(before) > limit_ns || static_cast<double>(after) > limit_ns) {
-      continue;
-    }
-    const double dt = static_cast<double>(before + after) * 1e-9;
-    const attitude::MarineAttitude& a = series.attitude[k - 1];
-    const attitude::MarineAttitude& b = series.attitude[k + 1];
-    rates[k] = Eigen::Vector3d(wrap_pi(b.heading_rad - a.heading_rad) / dt, (b.pitch_rad - a.pitch_rad) / dt,
-                               (b.roll_rad - a.roll_rad) / dt);
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+  return 1.5 * static_cast<double>(steps[steps.size() / 2]);
+}
+
+std::optional<Eigen::Vector3d> attitude_rate(const GnssSeries& series, std::size_t k, double limit_ns) {
+  if (k == 0 || k + 1 >= series.size()) return std::nullopt;
+  const std::int64_t before = series.time[k].ns() - series.time[k - 1].ns();
+  const std::int64_t after = series.time[k + 1].ns() - series.time[k].ns();
+  // (A NaN limit fails every comparison below: no rate.)
+  if (before <= 0 || after <= 0 || !(static_cast<double>(before) <= limit_ns) || !(static_cast<double>(after) <= limit_ns)) {
+    return std::nullopt;
   }
+  const double dt = static_cast<double>(before + after) * 1e-9;
+  const attitude::MarineAttitude& a = series.attitude[k - 1];
+  const attitude::MarineAttitude& b = series.attitude[k + 1];
+  return Eigen::Vector3d(wrap_pi(b.heading_rad - a.heading_rad) / dt, (b.pitch_rad - a.pitch_rad) / dt,
+                         (b.roll_rad - a.roll_rad) / dt);
+}
+
+std::vector<std::optional<Eigen::Vector3d>> attitude_rates(const GnssSeries& series) {
+  std::vector<std::optional<Eigen::Vector3d>> rates(series.size());
+  const double limit_ns = rate_spacing_limit_ns(series);
+  for (std::size_t k = 0; k < series.size(); ++k) rates[k] = attitude_rate(series, k, limit_ns);
   return rates;
 }
 

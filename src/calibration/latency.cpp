@@ -201,8 +201,7 @@ LatencyEstimate estimate_latency(const GnssSeries& series, std::span<const Senso
   LatencyFit fit;
   for (int it = 0; it < options.max_iterations; ++it) {
     at.latency_s = configured.latency_s + tau;
-    const AlignedSeries aligned = align_series(series, sensor, at);
-    fit = fit_latency(series, aligned.difference, rates);
+    fit = fit_latency(series, aligned_differences(series, sensor, at), rates);
     est.iterations = it + 1;
     if (!fit.ok) {
       est.why = "too few compared epochs with a GNSS rate, or no motion";

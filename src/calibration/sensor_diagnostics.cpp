@@ -10,12 +10,12 @@ namespace attcal::calibration {
 namespace {
 
 // Systematic standard deviation of angle a's mean difference (SensitivityMean::systematic_sd).
-double systematic_sd(const SurveyPropagation& survey, const AlignedSeries& aligned, int a) {
+double systematic_sd(const SurveyPropagation& survey, std::span<const Eigen::Vector3d> difference, int a) {
   if (survey.mean) return survey.mean->systematic_sd(a, survey.sigma_m);
   SensitivityMean mean;
   const Eigen::MatrixXd unknown;
-  for (std::size_t k = 0; k < aligned.difference.size(); ++k) {
-    mean.add(k < survey.sensitivity.size() ? survey.sensitivity[k] : unknown, aligned.difference[k]);
+  for (std::size_t k = 0; k < difference.size(); ++k) {
+    mean.add(k < survey.sensitivity.size() ? survey.sensitivity[k] : unknown, difference[k]);
   }
   return mean.systematic_sd(a, survey.sigma_m);
 }
@@ -53,7 +53,7 @@ SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::span<const Sens
   // The misalignment needs the sensor at the epochs alone, not the differences.
   out.misalignment = estimate_misalignment(series.attitude, aligned_at(series.time, sensor, corrected), grid.index);
 
-  const AlignedSeries at_configured = align_series(series, sensor, configured);
+  const std::vector<Eigen::Vector3d> at_configured = aligned_differences(series, sensor, configured);
   AngleUncertainty* rows[3] = {&out.uncertainty.heading, &out.uncertainty.pitch, &out.uncertainty.roll};
   out.has_systematic = survey != nullptr;
   // The three angles are independent: one thread each where there are threads.
@@ -63,8 +63,8 @@ SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::span<const Sens
       std::vector<double> d;
       std::vector<std::int64_t> index;
       for (std::size_t k = 0; k < series.size(); ++k) {
-        if (std::isnan(at_configured.difference[k][a])) continue;
-        d.push_back(at_configured.difference[k][a]);
+        if (std::isnan(at_configured[k][a])) continue;
+        d.push_back(at_configured[k][a]);
         index.push_back(grid.index[k]);
       }
       const double sys = survey ? systematic_sd(*survey, at_configured, a) : AngleUncertainty::kNaN;

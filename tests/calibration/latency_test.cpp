@@ -82,8 +82,8 @@ TEST(Latency, OneFitIsBiasedByTheRatesButTheIterationIsNot) {
   e.tau_s = 0.2;
   e.noise_rad = {arcsec_to_rad(30.0), arcsec_to_rad(20.0), arcsec_to_rad(20.0)};
   const auto sensor = testing::sensor_log(600.0, 0.03, e, 6);
-  const AlignedSeries aligned = align_series(gnss, sensor_angles(sensor), AlignOptions{});
-  const LatencyFit one = fit_latency(gnss, aligned.difference, attitude_rates(gnss));
+  const LatencyFit one = fit_latency(gnss, aligned_differences(gnss, sensor_angles(sensor), AlignOptions{}),
+                                     attitude_rates(gnss));
   ASSERT_TRUE(one.ok);
   EXPECT_GT(one.tau_s, 0.21);
   const LatencyEstimate est = estimate_latency(gnss, sensor_angles(sensor), AlignOptions{});

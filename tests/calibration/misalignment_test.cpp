@@ -24,8 +24,8 @@ MisalignmentEstimate run(const attitude::MarineAttitude& mounting, unsigned seed
   e.mounting = attitude::rotation_ll_to_bf(attitude::to_paper(mounting));
   e.noise_rad = {arcsec_to_rad(36.0), arcsec_to_rad(36.0), arcsec_to_rad(36.0)};
   const auto sensor = testing::sensor_log(duration_s, 0.03, e, seed + 100);
-  const AlignedSeries aligned = align_series(gnss, sensor_angles(sensor), AlignOptions{});
-  return estimate_misalignment(gnss.attitude, aligned.sensor, time_grid(gnss.time).index);
+  return estimate_misalignment(gnss.attitude, aligned_at(gnss.time, sensor_angles(sensor), AlignOptions{}),
+                               time_grid(gnss.time).index);
 }
 
 TEST(Misalignment, RecoversARotationAboutEachAxisAndACombinedOne) {

@@ -28,19 +28,15 @@ struct GnssSeries {
   std::size_t size() const { return time.size(); }
 };
 
-/// The sensor at every epoch of a series.
-struct AlignedSeries {
-  std::vector<std::optional<AlignedSample>> sensor;  ///< nullopt where not aligned
-  /// (heading, pitch, roll) of sensor - GNSS, radians; NaN where absent or not aligned.
-  std::vector<Eigen::Vector3d> difference;
-};
-
 /// sensor - GNSS for one epoch (heading wrapped to (-pi, pi]); NaN where either angle is absent.
 Eigen::Vector3d attitude_difference(const AlignedSample& sensor, const attitude::MarineAttitude& gnss);
 
 /// Aligns the sensor (stamps on the series' scale, in stamp order) to the series with `options`
-/// (its latency_s is the one tried) and differences it. Throws as aligned_at() does.
-AlignedSeries align_series(const GnssSeries& series, std::span<const SensorAngles> sensor, const AlignOptions& options);
+/// (its latency_s is the one tried) and differences it: (heading, pitch, roll) of sensor - GNSS
+/// at every epoch of the series, radians, NaN where absent or not aligned. The aligned samples
+/// themselves are not kept (aligned_at() gives them). Throws as aligned_at() does.
+std::vector<Eigen::Vector3d> aligned_differences(const GnssSeries& series, std::span<const SensorAngles> sensor,
+                                                 const AlignOptions& options);
 
 /// Angular rates of the GNSS attitude by central differences (rad/s, marine angles: heading
 /// rate clockwise positive), at each epoch of the series:
@@ -53,5 +49,12 @@ AlignedSeries align_series(const GnssSeries& series, std::span<const SensorAngle
 /// period at 5 Hz), 11 % at 1 Hz; latency.hpp iterates so that this error does not bias the
 /// estimate.
 std::vector<std::optional<Eigen::Vector3d>> attitude_rates(const GnssSeries& series);
+
+/// 1.5 times the series' median spacing, ns: the largest spacing to a neighbour across which
+/// attitude_rates differences (NaN with fewer than three epochs).
+double rate_spacing_limit_ns(const GnssSeries& series);
+/// attitude_rates(series)[k], with `limit_ns` = rate_spacing_limit_ns(series): for a few epochs
+/// without the whole vector.
+std::optional<Eigen::Vector3d> attitude_rate(const GnssSeries& series, std::size_t k, double limit_ns);
 
 }  // namespace attcal::calibration
