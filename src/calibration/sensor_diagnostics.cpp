@@ -2,6 +2,9 @@
 #include "attcal/calibration/sensor_diagnostics.hpp"
 
 #include <cmath>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "attcal/calibration/autocorrelation.hpp"
 #include "parallel_ranges.hpp"
@@ -18,6 +21,34 @@ double systematic_sd(const SurveyPropagation& survey, std::span<const Eigen::Vec
     mean.add(k < survey.sensitivity.size() ? survey.sensitivity[k] : unknown, difference[k]);
   }
   return mean.systematic_sd(a, survey.sigma_m);
+}
+
+// The correction uncertainty of each angle from the differences at the configured latency;
+// `has_systematic` says whether the systematic part was propagated for every angle.
+CorrectionUncertainty uncertainty_at(const GnssSeries& series, std::span<const Eigen::Vector3d> at_configured,
+                                     std::span<const std::int64_t> grid_index, const SurveyPropagation* survey,
+                                     bool& has_systematic) {
+  CorrectionUncertainty out;
+  AngleUncertainty* rows[3] = {&out.heading, &out.pitch, &out.roll};
+  // The three angles are independent: one thread each where there are threads.
+  bool systematic_known[3] = {true, true, true};
+  detail::parallel_ranges(3, [&](std::size_t begin, std::size_t end) {
+    for (int a = static_cast<int>(begin); a < static_cast<int>(end); ++a) {
+      std::vector<double> d;
+      std::vector<std::int64_t> index;
+      for (std::size_t k = 0; k < series.size(); ++k) {
+        if (std::isnan(at_configured[k][a])) continue;
+        d.push_back(at_configured[k][a]);
+        index.push_back(grid_index[k]);
+      }
+      const double sys = survey ? systematic_sd(*survey, at_configured, a) : AngleUncertainty::kNaN;
+      systematic_known[a] = !(survey && std::isnan(sys) && !d.empty());
+      *rows[a] = correction_uncertainty(d, index, sys);
+    }
+  }, 1);
+  has_systematic = survey != nullptr;
+  for (const bool known : systematic_known) has_systematic = has_systematic && known;
+  return out;
 }
 
 }  // namespace
@@ -41,38 +72,22 @@ double SensitivityMean::systematic_sd(int a, double sigma_m) const {
   return sigma_m * (sum_[a] / static_cast<double>(n_[a])).norm();
 }
 
-SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::span<const SensorAngles> sensor,
+SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::vector<SensorAngles> sensor,
                                   const AlignOptions& configured, const SurveyPropagation* survey) {
   SensorDiagnostics out;
   const TimeGrid grid = time_grid(series.time);
 
   out.latency = estimate_latency(series, sensor, configured);
+  out.uncertainty = uncertainty_at(series, aligned_differences(series, sensor, configured), grid.index, survey,
+                                   out.has_systematic);
 
   AlignOptions corrected = configured;
   if (out.latency.ok) corrected.latency_s += out.latency.estimate_s;
-  // The misalignment needs the sensor at the epochs alone, not the differences.
-  out.misalignment = estimate_misalignment(series.attitude, aligned_at(series.time, sensor, corrected), grid.index);
-
-  const std::vector<Eigen::Vector3d> at_configured = aligned_differences(series, sensor, configured);
-  AngleUncertainty* rows[3] = {&out.uncertainty.heading, &out.uncertainty.pitch, &out.uncertainty.roll};
-  out.has_systematic = survey != nullptr;
-  // The three angles are independent: one thread each where there are threads.
-  bool systematic_known[3] = {true, true, true};
-  detail::parallel_ranges(3, [&](std::size_t begin, std::size_t end) {
-    for (int a = static_cast<int>(begin); a < static_cast<int>(end); ++a) {
-      std::vector<double> d;
-      std::vector<std::int64_t> index;
-      for (std::size_t k = 0; k < series.size(); ++k) {
-        if (std::isnan(at_configured[k][a])) continue;
-        d.push_back(at_configured[k][a]);
-        index.push_back(grid.index[k]);
-      }
-      const double sys = survey ? systematic_sd(*survey, at_configured, a) : AngleUncertainty::kNaN;
-      systematic_known[a] = !(survey && std::isnan(sys) && !d.empty());
-      *rows[a] = correction_uncertainty(d, index, sys);
-    }
-  }, 1);
-  for (const bool known : systematic_known) out.has_systematic = out.has_systematic && known;
+  // The misalignment needs the sensor at the epochs alone, not the differences; the samples are
+  // not needed after that.
+  const std::vector<std::optional<AlignedSample>> at_corrected = aligned_at(series.time, sensor, corrected);
+  std::vector<SensorAngles>().swap(sensor);
+  out.misalignment = estimate_misalignment(series.attitude, at_corrected, grid.index);
   return out;
 }
 

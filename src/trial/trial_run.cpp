@@ -102,7 +102,7 @@ calibration::AlignOptions align_options(const io::SensorSection& options) {
   return a;
 }
 
-void complete_comparison(TrialRun& run, std::span<const calibration::SensorAngles> samples,
+void complete_comparison(TrialRun& run, std::vector<calibration::SensorAngles> samples,
                          calibration::Alignment alignment, const calibration::SurveyPropagation* propagation,
                          std::span<const std::optional<double>> speed, const io::SensorSection& options,
                          const io::SoundingsSection& soundings) {
@@ -141,7 +141,7 @@ void complete_comparison(TrialRun& run, std::span<const calibration::SensorAngle
                                                  : "antenna 1 positions (" + run.attitude.positions.front().source +
                                                        "), central differences, horizontal in ENU");
   });
-  run.diagnostics = calibration::diagnose_sensor(series, samples, align_options(options), propagation);
+  run.diagnostics = calibration::diagnose_sensor(series, std::move(samples), align_options(options), propagation);
   run.bins = bins.get();
   calibration::SoundingGeometry geometry;
   geometry.depth_m = soundings.depth_m;
@@ -180,7 +180,7 @@ TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::Se
   const std::vector<Time>& solved_times = run.solved.series.time;
   calibration::Alignment alignment = calibration::align(solved_times, samples, detail::align_options(options));
   // What the diagnostics re-align, in the compact form a streamed run keeps.
-  const std::vector<calibration::SensorAngles> angles = calibration::sensor_angles(samples);
+  std::vector<calibration::SensorAngles> angles = calibration::sensor_angles(samples);
   std::vector<attitude::AttitudeSample>().swap(samples);
 
   std::optional<calibration::SurveyPropagation> propagation;
@@ -194,7 +194,7 @@ TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::Se
           ? std::vector<std::optional<double>>()
           : vessel_speed_mps(run.attitude.positions.front(), solved_times,
                              survey_error ? survey_error->max_time_offset_s : 0.005, speed_quality);
-  detail::complete_comparison(run, angles, std::move(alignment), propagation ? &*propagation : nullptr, speed, options,
+  detail::complete_comparison(run, std::move(angles), std::move(alignment), propagation ? &*propagation : nullptr, speed, options,
                               soundings);
   return run;
 }

@@ -46,8 +46,9 @@ calibration::AlignOptions align_options(const io::SensorSection& options);
 /// The rest of a field check once run.attitude, run.solved and run.sensor are set and the sensor
 /// (on GPST, `samples`) is aligned to the solved epochs: Tables 2 and 3, the accounting, the diagnostics
 /// (`propagation` may be nullptr), the bins with `speed` (per solved epoch, or empty) and the
-/// soundings. The alignment's samples are released once compared, before the diagnostics.
-void complete_comparison(TrialRun& run, std::span<const calibration::SensorAngles> samples,
+/// soundings. The alignment's samples are released once compared, before the diagnostics, and
+/// `samples` by the diagnostics (diagnose_sensor).
+void complete_comparison(TrialRun& run, std::vector<calibration::SensorAngles> samples,
                          calibration::Alignment alignment, const calibration::SurveyPropagation* propagation,
                          std::span<const std::optional<double>> speed, const io::SensorSection& options,
                          const io::SoundingsSection& soundings);

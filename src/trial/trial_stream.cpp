@@ -288,7 +288,7 @@ class StreamedRun {
       for (const std::size_t number : out.solved.number) solved_speed.push_back(speed[number - 1]);
     }
     const calibration::SurveyPropagation propagation{{}, out.attitude.geometry.survey_sigma_m, std::move(mean_)};
-    detail::complete_comparison(out, samples_, std::move(alignment), &propagation, solved_speed, *survey_.sensor,
+    detail::complete_comparison(out, std::move(samples_), std::move(alignment), &propagation, solved_speed, *survey_.sensor,
                                 survey_.soundings);
     return out;
   }

@@ -61,9 +61,11 @@ struct SensorDiagnostics {
   bool has_systematic = false;  ///< the systematic part was propagated (else it is NaN)
 };
 
-/// Runs the three diagnostics. sensor: stamps on the series' scale, in stamp order; configured:
-/// the survey's latency_s and max_gap_s; survey: nullptr when the propagation is not known.
-SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::span<const SensorAngles> sensor,
+/// Runs the three diagnostics. sensor: stamps on the series' scale, in stamp order, released
+/// once the last re-alignment is done (before the misalignment's iterations, the longest step,
+/// so that a trial's largest vectors are not held at once); configured: the survey's latency_s
+/// and max_gap_s; survey: nullptr when the propagation is not known.
+SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::vector<SensorAngles> sensor,
                                   const AlignOptions& configured, const SurveyPropagation* survey);
 
 }  // namespace attcal::calibration
