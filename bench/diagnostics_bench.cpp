@@ -59,7 +59,7 @@ void BM_MisalignmentPerEpoch(benchmark::State& state) {
     gnss[k] = {wrap_two_pi(deg_to_rad(40.0 + 20.0 * std::sin(0.01 * t))), deg_to_rad(2.0 * std::sin(0.9 * t)),
                deg_to_rad(5.0 * std::sin(0.6 * t))};
     const attitude::MarineAttitude s = predicted_sensor(mounting, gnss[k]);
-    sensor[k] = AlignedSample{Time(), wrap_two_pi(s.heading_rad + noise(random)), s.pitch_rad + noise(random),
+    sensor[k] = AlignedSample{wrap_two_pi(s.heading_rad + noise(random)), s.pitch_rad + noise(random),
                               s.roll_rad + noise(random)};
     index[k] = static_cast<std::int64_t>(k);
   }

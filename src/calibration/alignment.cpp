@@ -16,8 +16,8 @@ double lerp(double a, double b, double f) { return a + f * (b - a); }
 
 // The sample itself, at an epoch that falls on its time (a NaN heading stays NaN).
 template <typename Sample>
-AlignedSample take(const Sample& s, const Time& t) {
-  return {t, wrap_two_pi(s.heading_rad), s.pitch_rad, s.roll_rad};
+AlignedSample take(const Sample& s) {
+  return {wrap_two_pi(s.heading_rad), s.pitch_rad, s.roll_rad};
 }
 
 // Interpolation between samples a at a_ns and b at b_ns (a_ns <= t.ns() <= b_ns, a_ns < b_ns).
@@ -26,7 +26,7 @@ AlignedSample interpolate_at(const Sample& a, std::int64_t a_ns, const Sample& b
   // Fractions from whole nanoseconds: exact differences, one rounding in the division.
   const double f = static_cast<double>(t.ns() - a_ns) / static_cast<double>(b_ns - a_ns);
   // NaN in either end propagates through the arithmetic to that angle alone.
-  return {t, wrap_two_pi(a.heading_rad + f * wrap_pi(b.heading_rad - a.heading_rad)),
+  return {wrap_two_pi(a.heading_rad + f * wrap_pi(b.heading_rad - a.heading_rad)),
           lerp(a.pitch_rad, b.pitch_rad, f), lerp(a.roll_rad, b.roll_rad, f)};
 }
 
@@ -106,14 +106,14 @@ std::size_t SensorAligner::add_epoch(const Time& epoch) {
 void SensorAligner::resolve(std::size_t index, const Time& t) {
   assert(latest_ && !earlier(latest_->time, t));
   if (t == latest_->time) {
-    result_.at_epoch[index] = take(*latest_, t);
+    result_.at_epoch[index] = take(*latest_);
   } else if (earlier(t, *first_sample_time_)) {
     reject(index, kOutsideSensorSpan);
   } else if (!previous_ || earlier(t, previous_->time)) {
     throw std::invalid_argument("alignment: epoch " + format_iso(t) +
                                 " added after the sensor stream moved past it: add epochs earlier");
   } else if (t == previous_->time) {
-    result_.at_epoch[index] = take(*previous_, t);
+    result_.at_epoch[index] = take(*previous_);
   } else if (gap_exceeds_limit(options_, previous_->time.ns(), latest_->time.ns())) {
     reject(index, kSensorGap);
   } else {
@@ -169,7 +169,7 @@ std::optional<AlignedSample> AlignmentCursor::at(const Time& t, std::string_view
     after_ = next_kept(after_);
   }
   if (after_ == sensor_.size()) return fail(kOutsideSensorSpan);
-  if (shifted_ns(after_) == t.ns()) return take(sensor_[after_], t);
+  if (shifted_ns(after_) == t.ns()) return take(sensor_[after_]);
   if (before_ == kNone) return fail(kOutsideSensorSpan);
   if (gap_exceeds_limit(options_, shifted_ns(before_), shifted_ns(after_))) return fail(kSensorGap);
   return interpolate_at(sensor_[before_], shifted_ns(before_), sensor_[after_], shifted_ns(after_), t);

@@ -38,7 +38,7 @@ ComparisonAccumulator::ComparisonAccumulator(const NominalAccuracy& nominal) : n
   }
 }
 
-void ComparisonAccumulator::add(const attitude::MarineAttitude& gnss, const AttitudeSigma& sigma,
+void ComparisonAccumulator::add(const Time& time, const attitude::MarineAttitude& gnss, const AttitudeSigma& sigma,
                                 const std::optional<AlignedSample>& sensor) {
   add_if_present(sigma_heading_, sigma.heading_rad);
   add_if_present(sigma_pitch_, sigma.pitch_rad);
@@ -46,7 +46,7 @@ void ComparisonAccumulator::add(const attitude::MarineAttitude& gnss, const Atti
   if (!sensor) return;
 
   EpochDifference e;
-  e.time = sensor->time;
+  e.time = time;
   e.gnss = gnss;
   e.sensor = *sensor;
   // NaN in either attitude carries through to that difference.
@@ -62,7 +62,7 @@ void ComparisonAccumulator::add(const attitude::MarineAttitude& gnss, const Atti
 void ComparisonAccumulator::add(const attitude::EpochAttitude& epoch, const std::optional<AlignedSample>& sensor) {
   assert(epoch.solved && "only solved epochs have an attitude to compare");
   const Eigen::Vector3d sd = epoch.sd_rad();
-  add(epoch.attitude, {sd[0], sd[1], sd[2]}, sensor);
+  add(epoch.time, epoch.attitude, {sd[0], sd[1], sd[2]}, sensor);
 }
 
 Comparison ComparisonAccumulator::result() const {

@@ -140,7 +140,7 @@ ReferenceRun compare_with_reference(io::SensorLog sensor, io::SensorLog referenc
   calibration::ComparisonAccumulator acc({arcsec_to_rad(sensor_options.nominal_heading_arcsec),
                                           arcsec_to_rad(sensor_options.nominal_pitch_arcsec),
                                           arcsec_to_rad(sensor_options.nominal_roll_arcsec)});
-  for (std::size_t k = 0; k < series.size(); ++k) acc.add(series.attitude[k], {}, alignment.at_epoch[k]);
+  for (std::size_t k = 0; k < series.size(); ++k) acc.add(series.time[k], series.attitude[k], {}, alignment.at_epoch[k]);
   run.comparison = acc.result();
   run.differences = acc.differences();
 

@@ -114,7 +114,7 @@ void complete_comparison(TrialRun& run, std::vector<calibration::SensorAngles> s
                                                       [](const auto& a) { return a.has_value(); })));
   for (std::size_t i = 0; i < run.solved.size(); ++i) {
     const Eigen::Vector3d& sd = run.solved.sd_rad[i];
-    acc.add(series.attitude[i], {sd[0], sd[1], sd[2]}, alignment.at_epoch[i]);
+    acc.add(series.time[i], series.attitude[i], {sd[0], sd[1], sd[2]}, alignment.at_epoch[i]);
   }
   run.comparison = acc.result();
   run.differences = acc.take_differences();

@@ -87,7 +87,6 @@ TEST(Interpolation, LinearMotionIsReproducedToRoundOff) {
     ASSERT_TRUE(a.at_epoch[i].has_value());
     const AlignedSample& s = *a.at_epoch[i];
     const double t = seconds_from_start(gnss[i]);
-    EXPECT_EQ(s.time, gnss[i]);
     EXPECT_ANGLE_NEAR(s.heading_rad, m.heading(t), 1e-6);
     EXPECT_GE(s.heading_rad, 0.0);
     EXPECT_LT(s.heading_rad, 2.0 * kPi);
@@ -311,7 +310,6 @@ TEST(Alignment, TheCursorGivesWhatAnAlignerFedEveryEpochFirstGives) {
     ASSERT_EQ(compact[i].has_value(), reference.at_epoch[i].has_value()) << "epoch " << i;
     if (!reference.at_epoch[i]) continue;
     for (const std::optional<AlignedSample>* a : {&walked.at_epoch[i], &compact[i]}) {
-      EXPECT_EQ((*a)->time, reference.at_epoch[i]->time) << i;
       EXPECT_EQ((*a)->heading_rad, reference.at_epoch[i]->heading_rad) << i;
       EXPECT_EQ((*a)->pitch_rad, reference.at_epoch[i]->pitch_rad) << i;
       EXPECT_EQ((*a)->roll_rad, reference.at_epoch[i]->roll_rad) << i;
@@ -417,7 +415,7 @@ Comparison compare_with_truth(const Motion& truth, const std::vector<Time>& gnss
   ComparisonAccumulator acc({deg_to_rad(0.1), deg_to_rad(0.05), deg_to_rad(0.05)});
   for (std::size_t i = 0; i < gnss.size(); ++i) {
     const double t = seconds_from_start(gnss[i]);
-    acc.add({wrap_two_pi(truth.heading(t)), truth.pitch(t), truth.roll(t)}, {}, a.at_epoch[i]);
+    acc.add(gnss[i], {wrap_two_pi(truth.heading(t)), truth.pitch(t), truth.roll(t)}, {}, a.at_epoch[i]);
   }
   return acc.result();
 }

@@ -138,7 +138,7 @@ struct SyntheticTrial {
   ComparisonAccumulator compare(const std::vector<AttitudeSample>& samples, const NominalAccuracy& nominal) const {
     const Alignment a = align(epochs, samples, {});
     ComparisonAccumulator acc(nominal);
-    for (std::size_t i = 0; i < epochs.size(); ++i) acc.add(gnss[i], sigma[i], a.at_epoch[i]);
+    for (std::size_t i = 0; i < epochs.size(); ++i) acc.add(epochs[i], gnss[i], sigma[i], a.at_epoch[i]);
     return acc;
   }
 };
@@ -248,7 +248,7 @@ TEST_F(Synthetic, GnssPrecisionCoversEveryEpochFed) {
 // Edge cases
 
 AlignedSample sensor_at(double heading_deg, double pitch_deg, double roll_deg) {
-  return {kStart, deg_to_rad(heading_deg), deg_to_rad(pitch_deg), deg_to_rad(roll_deg)};
+  return {deg_to_rad(heading_deg), deg_to_rad(pitch_deg), deg_to_rad(roll_deg)};
 }
 
 MarineAttitude gnss_at(double heading_deg, double pitch_deg, double roll_deg) {
@@ -257,9 +257,9 @@ MarineAttitude gnss_at(double heading_deg, double pitch_deg, double roll_deg) {
 
 TEST(Comparison, HeadingDifferencesAreWrappedBeforeAnyStatistic) {
   ComparisonAccumulator acc(kPapersSensor);
-  acc.add(gnss_at(0.01, 0, 0), {}, sensor_at(359.99, 0, 0));
-  acc.add(gnss_at(359.99, 0, 0), {}, sensor_at(0.01, 0, 0));
-  acc.add(gnss_at(359.98, 0, 0), {}, sensor_at(0.0, 0, 0));
+  acc.add(kStart, gnss_at(0.01, 0, 0), {}, sensor_at(359.99, 0, 0));
+  acc.add(kStart, gnss_at(359.99, 0, 0), {}, sensor_at(0.01, 0, 0));
+  acc.add(kStart, gnss_at(359.98, 0, 0), {}, sensor_at(0.0, 0, 0));
   const Comparison c = acc.result();
   EXPECT_NEAR(rad_to_deg(acc.differences()[0].heading_rad), -0.02, 1e-9);
   EXPECT_NEAR(rad_to_deg(acc.differences()[1].heading_rad), 0.02, 1e-9);
@@ -270,16 +270,16 @@ TEST(Comparison, HeadingDifferencesAreWrappedBeforeAnyStatistic) {
 
 TEST(Comparison, HalfATurnIsPlusOneEighty) {
   ComparisonAccumulator acc(kPapersSensor);
-  acc.add(gnss_at(90.0, 0, 0), {}, sensor_at(270.0, 0, 0));
-  acc.add(gnss_at(270.0, 0, 0), {}, sensor_at(90.0, 0, 0));
+  acc.add(kStart, gnss_at(90.0, 0, 0), {}, sensor_at(270.0, 0, 0));
+  acc.add(kStart, gnss_at(270.0, 0, 0), {}, sensor_at(90.0, 0, 0));
   EXPECT_NEAR(rad_to_deg(acc.differences()[0].heading_rad), 180.0, 1e-9);
   EXPECT_NEAR(rad_to_deg(acc.differences()[1].heading_rad), 180.0, 1e-9);
 }
 
 TEST(Comparison, AHeadingOnlySensorComparesHeadingOnly) {
   ComparisonAccumulator acc(kPapersSensor);
-  acc.add(gnss_at(10.0, 1.0, 2.0), {arcsec_to_rad(17.0), kNaN, arcsec_to_rad(28.0)},
-          AlignedSample{kStart, deg_to_rad(10.001), kNaN, kNaN});
+  acc.add(kStart, gnss_at(10.0, 1.0, 2.0), {arcsec_to_rad(17.0), kNaN, arcsec_to_rad(28.0)},
+          AlignedSample{deg_to_rad(10.001), kNaN, kNaN});
   const Comparison c = acc.result();
   EXPECT_EQ(c.heading.difference.n, 1U);
   EXPECT_TRUE(c.heading.pass);
@@ -298,7 +298,7 @@ TEST(Comparison, AHeadingOnlySensorComparesHeadingOnly) {
 
 TEST(Comparison, EpochsWithoutTheSensorCountForTable2Only) {
   ComparisonAccumulator acc(kPapersSensor);
-  acc.add(gnss_at(10.0, 1.0, 2.0), {arcsec_to_rad(17.0), arcsec_to_rad(28.0), arcsec_to_rad(28.0)}, std::nullopt);
+  acc.add(kStart, gnss_at(10.0, 1.0, 2.0), {arcsec_to_rad(17.0), arcsec_to_rad(28.0), arcsec_to_rad(28.0)}, std::nullopt);
   const Comparison c = acc.result();
   EXPECT_TRUE(acc.differences().empty());
   EXPECT_EQ(c.heading.difference.n, 0U);

@@ -72,10 +72,9 @@ struct AlignOptions {
   bool is_valid(std::string* why = nullptr) const;
 };
 
-/// The sensor's attitude interpolated at one GNSS epoch; marine convention (conventions.hpp),
-/// radians, NaN where the sensor did not give that angle.
+/// The sensor's attitude interpolated at one GNSS epoch (whose time the caller has); marine
+/// convention (conventions.hpp), radians, NaN where the sensor did not give that angle.
 struct AlignedSample {
-  Time time;  ///< the GNSS epoch time
   double heading_rad = std::numeric_limits<double>::quiet_NaN();  ///< clockwise from north, [0, 2 pi)
   double pitch_rad = std::numeric_limits<double>::quiet_NaN();    ///< bow up
   double roll_rad = std::numeric_limits<double>::quiet_NaN();     ///< starboard down

@@ -94,10 +94,10 @@ class ComparisonAccumulator {
   /// Throws InputError unless every nominal accuracy is positive and finite.
   explicit ComparisonAccumulator(const NominalAccuracy& nominal);
 
-  /// Adds one GNSS epoch: its attitude (marine, radians), its standard deviations, and the
-  /// sensor aligned to it (nullopt where the sensor did not cover the epoch: the epoch then
-  /// counts for Table 2 only). An angle enters Table 3 where both attitudes have it.
-  void add(const attitude::MarineAttitude& gnss, const AttitudeSigma& sigma,
+  /// Adds one GNSS epoch: its time, its attitude (marine, radians), its standard deviations,
+  /// and the sensor aligned to it (nullopt where the sensor did not cover the epoch: the epoch
+  /// then counts for Table 2 only). An angle enters Table 3 where both attitudes have it.
+  void add(const Time& time, const attitude::MarineAttitude& gnss, const AttitudeSigma& sigma,
            const std::optional<AlignedSample>& sensor);
   /// The same for a solved epoch of the attitude solution: its attitude and the standard
   /// deviations of its covariance (EpochAttitude::sd_rad()).
