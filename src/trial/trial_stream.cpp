@@ -29,7 +29,7 @@
 namespace attcal::trial {
 namespace {
 
-constexpr std::size_t kLinesPerChunk = 8192;   // lines a reader parses before handing its records on
+constexpr std::size_t kLinesPerChunk = 2048;   // lines a reader parses before handing its records on
 constexpr std::size_t kChunksQueued = 4;       // per reader
 constexpr std::size_t kEpochsPerBlock = 2048;  // epochs a solver takes at a time
 
