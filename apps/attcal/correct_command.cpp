@@ -38,9 +38,10 @@ Runner add_correct_command(CLI::App& app) {
     const io::Survey survey = io::read_survey(o->survey);
     // With [reference], the corrections are those of the comparison with the reference.
     auto progress = std::make_unique<Progress>(o->quiet);
-    const calibration::Comparison c = survey.reference
-                                          ? trial::run_reference(survey).comparison
-                                          : trial::stream_trial(survey, progress->stream_options()).comparison;
+    trial::StreamOptions streaming = progress->stream_options();
+    streaming.epochs = [](const attitude::EpochAttitude&) {};  // the comparison alone is needed: none kept
+    const calibration::Comparison c = survey.reference ? trial::run_reference(survey).comparison
+                                                       : trial::stream_trial(survey, streaming).comparison;
     progress.reset();
     auto or_zero = [](const calibration::AngleComparison& a) { return a.difference.n > 0 ? a.correction_rad : 0.0; };
     const io::AngleCorrection correction{or_zero(c.heading), or_zero(c.pitch), or_zero(c.roll)};

@@ -157,6 +157,8 @@ LatencyFit fit_latency(const GnssSeries& series, std::span<const Eigen::Vector3d
   // Influence of each epoch, on the grid.
   std::vector<double> psi;
   std::vector<std::int64_t> index;
+  psi.reserve(difference.size());  // at most one per epoch: never grown by doubling
+  index.reserve(difference.size());
   for (std::size_t k = 0; k < difference.size(); ++k) {
     if (!rates[k]) continue;
     double p = 0.0;

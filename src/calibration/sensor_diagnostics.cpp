@@ -36,6 +36,8 @@ CorrectionUncertainty uncertainty_at(const GnssSeries& series, std::span<const E
     for (int a = static_cast<int>(begin); a < static_cast<int>(end); ++a) {
       std::vector<double> d;
       std::vector<std::int64_t> index;
+      d.reserve(series.size());  // at most one per epoch: never grown by doubling
+      index.reserve(series.size());
       for (std::size_t k = 0; k < series.size(); ++k) {
         if (std::isnan(at_configured[k][a])) continue;
         d.push_back(at_configured[k][a]);

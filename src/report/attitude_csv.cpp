@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <iterator>
+#include <memory>
 #include <utility>
 
 #include "attcal/core/angle.hpp"
@@ -12,29 +13,36 @@
 
 namespace attcal::report {
 
-AttitudeCsvWriter::AttitudeCsvWriter(TextSink write) : write_(std::move(write)) {
-  out_.reserve(kTextPieceBytes + 1024);
-  fmt::format_to(std::back_inserter(out_),
+struct AttitudeCsvWriter::Buffer {
+  fmt::memory_buffer text;
+};
+
+AttitudeCsvWriter::AttitudeCsvWriter(TextSink write) : write_(std::move(write)), out_(std::make_unique<Buffer>()) {
+  out_->text.reserve(kTextPieceBytes + 1024);
+  fmt::format_to(std::back_inserter(out_->text),
                  "time_gpst,heading_deg,pitch_deg,roll_deg,sd_heading_arcsec,sd_pitch_arcsec,sd_roll_arcsec,"
                  "sigma0,antennas,status\n");
 }
 
+AttitudeCsvWriter::~AttitudeCsvWriter() = default;
+
 void AttitudeCsvWriter::add(const attitude::EpochAttitude& e) {
+  fmt::memory_buffer& out = out_->text;
   const std::string t = format_iso(e.time, 3);
   if (!e.solved) {
-    fmt::format_to(std::back_inserter(out_), FMT_COMPILE("{},,,,,,,,{},{}\n"), t, e.antennas, e.status);
+    fmt::format_to(std::back_inserter(out), FMT_COMPILE("{},,,,,,,,{},{}\n"), t, e.antennas, e.status);
   } else {
     const Eigen::Vector3d sd = e.sd_rad();
-    fmt::format_to(std::back_inserter(out_), FMT_COMPILE("{},{:.7f},{:.7f},{:.7f},{:.2f},{:.2f},{:.2f},{:.3f},{},{}\n"), t,
+    fmt::format_to(std::back_inserter(out), FMT_COMPILE("{},{:.7f},{:.7f},{:.7f},{:.2f},{:.2f},{:.2f},{:.3f},{},{}\n"), t,
                    wrap_360_deg(rad_to_deg(e.attitude.heading_rad)), rad_to_deg(e.attitude.pitch_rad),
                    rad_to_deg(e.attitude.roll_rad), rad_to_arcsec(sd[0]), rad_to_arcsec(sd[1]),
                    rad_to_arcsec(sd[2]), e.sigma0, e.antennas,
                    e.excluded_antenna.empty() ? e.status : e.status + " (" + e.excluded_antenna + " excluded)");
   }
-  detail::hand_on(out_, write_);
+  detail::hand_on(out, write_);
 }
 
-void AttitudeCsvWriter::finish() { detail::hand_on(out_, write_, true); }
+void AttitudeCsvWriter::finish() { detail::hand_on(out_->text, write_, true); }
 
 void write_attitude_csv(std::span<const attitude::EpochAttitude> epochs, const TextSink& write) {
   AttitudeCsvWriter csv(write);

@@ -33,7 +33,8 @@ OutputFile::OutputFile(const std::string& dir, const std::string& name) : file_(
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir, 0, "cannot create output folder: " + ec.message());
   path_ = (std::filesystem::path(dir) / name).string();
-  file_.reset(std::fopen(path_.c_str(), "wb"));
+  part_path_ = path_ + ".part";
+  file_.reset(std::fopen(part_path_.c_str(), "wb"));
   if (!file_) throw InputError(path_, 0, "cannot write");
   sink_ = [this](std::string_view piece) {
     if (!file_ || std::fwrite(piece.data(), 1, piece.size(), file_.get()) != piece.size()) {
@@ -43,17 +44,21 @@ OutputFile::OutputFile(const std::string& dir, const std::string& name) : file_(
 }
 
 OutputFile::~OutputFile() {
-  if (!file_) return;
+  if (part_path_.empty()) return;  // committed
   file_.reset();
   std::error_code ec;
-  std::filesystem::remove(path_, ec);
+  std::filesystem::remove(part_path_, ec);
 }
 
 void OutputFile::commit() {
-  if (!file_) return;
+  if (part_path_.empty()) return;
   const bool flushed = std::fflush(file_.get()) == 0;
   const bool closed = std::fclose(file_.release()) == 0;
-  if (!flushed || !closed) throw InputError(path_, 0, "cannot write");
+  if (!flushed || !closed) throw InputError(path_, 0, "cannot write");  // the destructor removes the part
+  std::error_code ec;
+  std::filesystem::rename(part_path_, path_, ec);
+  if (ec) throw InputError(path_, 0, "cannot write: " + ec.message());
+  part_path_.clear();
 }
 
 void write_output_file(const std::string& dir, const std::string& name,
@@ -74,8 +79,10 @@ nlohmann::json position_lines_json(const AttitudeRun& run) {
 }  // namespace
 
 void write_attitude_outputs(const AttitudeRun& run, const io::Survey& survey, const std::string& dir) {
-  write_output_file(dir, "attitude.csv",
-                    [&](const report::TextSink& write) { report::write_attitude_csv(run.epochs, write); });
+  if (!run.epochs_handed_on) {
+    write_output_file(dir, "attitude.csv",
+                      [&](const report::TextSink& write) { report::write_attitude_csv(run.epochs, write); });
+  }
   nlohmann::json summary;
   summary["epochs"] = report::epochs_json(epoch_account(run));
   summary["position_lines"] = position_lines_json(run);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "attcal/calibration/comparison.hpp"
+#include "attcal/calibration/gnss_series.hpp"
 #include "attcal/core/angle.hpp"
 #include "attcal/core/error.hpp"
 #include "attcal/time/leap_seconds.hpp"
@@ -274,9 +275,10 @@ TEST(Alignment, InvalidOptionsAreRejected) {
 
 TEST(Alignment, TheCursorGivesWhatAnAlignerFedEveryEpochFirstGives) {
   // An irregular log against the streaming aligner fed as align() once was: every epoch, then
-  // every sample; align() and aligned_at() (the samples as SensorAngles) alike. Gaps over max_gap_s, samples repeated and out of order, epochs repeated, out of
-  // order, on a sample's (shifted) time, before the first and after the last sample, a latency
-  // that is no whole number of sample periods.
+  // every sample; align(), aligned_at() and aligned_differences() (the samples as SensorAngles)
+  // alike. Gaps over max_gap_s, samples repeated and out of order, epochs repeated, out of order,
+  // on a sample's (shifted) time, before the first and after the last sample, a latency that is
+  // no whole number of sample periods.
   const Motion m{[](double s) { return deg_to_rad(170.0 + 25.0 * std::sin(0.7 * s)); },
                  [](double s) { return deg_to_rad(2.0 * std::sin(1.3 * s)); },
                  [](double s) { return deg_to_rad(6.0 * std::cos(0.9 * s)); }};
@@ -302,13 +304,22 @@ TEST(Alignment, TheCursorGivesWhatAnAlignerFedEveryEpochFirstGives) {
   const Alignment walked = align(gnss, sensor, options);
   // The diagnostics' re-alignment of the same samples kept compactly.
   const std::vector<std::optional<AlignedSample>> compact = aligned_at(gnss, sensor_angles(sensor), options);
+  GnssSeries series;  // GNSS attitudes at the epochs, times as given (out of order too)
+  series.time = gnss;
+  for (std::size_t i = 0; i < gnss.size(); ++i) series.attitude.push_back({0.1 * static_cast<double>(i % 7), 0.01, -0.02});
+  const std::vector<Eigen::Vector3d> differences = aligned_differences(series, sensor_angles(sensor), options);
 
   ASSERT_EQ(walked.at_epoch.size(), reference.at_epoch.size());
   ASSERT_EQ(compact.size(), reference.at_epoch.size());
   for (std::size_t i = 0; i < gnss.size(); ++i) {
     ASSERT_EQ(walked.at_epoch[i].has_value(), reference.at_epoch[i].has_value()) << "epoch " << i;
     ASSERT_EQ(compact[i].has_value(), reference.at_epoch[i].has_value()) << "epoch " << i;
-    if (!reference.at_epoch[i]) continue;
+    if (!reference.at_epoch[i]) {
+      EXPECT_TRUE(differences[i].array().isNaN().all()) << i;
+      continue;
+    }
+    const Eigen::Vector3d expected = attitude_difference(*reference.at_epoch[i], series.attitude[i]);
+    for (int a = 0; a < 3; ++a) EXPECT_EQ(differences[i][a], expected[a]) << i << " angle " << a;
     for (const std::optional<AlignedSample>* a : {&walked.at_epoch[i], &compact[i]}) {
       EXPECT_EQ((*a)->heading_rad, reference.at_epoch[i]->heading_rad) << i;
       EXPECT_EQ((*a)->pitch_rad, reference.at_epoch[i]->pitch_rad) << i;

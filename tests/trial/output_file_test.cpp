@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Output files written piece by piece as they are formatted (trial/outputs.hpp,
 // report/text_sink.hpp): the file is exactly the pieces in order, a CSV of more than one piece has
-// every row its epoch would have alone, no piece is much larger than kTextPieceBytes, and a file
-// that cannot be written is named in the error.
+// every row its epoch would have alone, no piece is much larger than kTextPieceBytes, a file
+// that cannot be written is named in the error, and a file whose writing stopped on an error is
+// not left half written, nor does it replace the previous one.
 
 #include "attcal/trial/outputs.hpp"
 
@@ -112,6 +113,22 @@ TEST(OutputFile, NamesTheFileItCannotWrite) {
     EXPECT_NE(std::string(err.what()).find((dir / "taken").string()), std::string::npos) << err.what();
     EXPECT_NE(std::string(err.what()).find("cannot write"), std::string::npos) << err.what();
   }
+  EXPECT_FALSE(fs::exists(dir / "taken.part"));
+  fs::remove_all(dir);
+}
+
+TEST(OutputFile, AnErrorWhileWritingLeavesNoFileAndThePreviousOneAsItWas) {
+  const fs::path dir = fresh_dir("error");
+  const auto failing = [](const report::TextSink& write) {
+    write("half of a file\n");
+    throw InputError("in.pos", 3, "bad line");
+  };
+  write_output_file(dir.string(), "a.csv", std::string("previous run\n"));
+  EXPECT_THROW(write_output_file(dir.string(), "a.csv", failing), InputError);
+  EXPECT_EQ(read_file(dir / "a.csv"), "previous run\n");
+  EXPECT_THROW(write_output_file(dir.string(), "b.csv", failing), InputError);
+  EXPECT_FALSE(fs::exists(dir / "b.csv"));
+  for (const char* part : {"a.csv.part", "b.csv.part"}) EXPECT_FALSE(fs::exists(dir / part)) << part;
   fs::remove_all(dir);
 }
 

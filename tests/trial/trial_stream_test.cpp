@@ -15,6 +15,7 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,8 +23,10 @@
 #include "attcal/io/survey.hpp"
 #include "attcal/report/attitude_csv.hpp"
 #include "attcal/report/comparison_report.hpp"
+#include "attcal/report/summary.hpp"
 #include "attcal/sim/scenario.hpp"
 #include "attcal/sim/simulate.hpp"
+#include "attcal/trial/accounting.hpp"
 #include "attcal/trial/outputs.hpp"
 #include "sim/sim_test_support.hpp"
 
@@ -107,6 +110,20 @@ void expect_same_as_whole_file_run(const io::Survey& survey, bool handed_on = tr
   const AttitudeRun whole = run_attitude(survey);
   const AttitudeRun streamed = stream_attitude(survey);
   EXPECT_EQ(report::attitude_csv(streamed.epochs), report::attitude_csv(whole.epochs));
+  // The epochs handed on as they are solved, none kept, the accounting the same.
+  std::vector<attitude::EpochAttitude> handed;
+  StreamOptions o;
+  o.epochs = [&handed](const attitude::EpochAttitude& e) { handed.push_back(e); };
+  const AttitudeRun streamed_on = stream_attitude(survey, o);
+  if (handed_on) {
+    EXPECT_TRUE(streamed_on.epochs.empty());
+    EXPECT_EQ(streamed_on.epochs_handed_on, std::optional<std::size_t>(whole.epochs.size()));
+    EXPECT_EQ(report::attitude_csv(handed), report::attitude_csv(whole.epochs));
+  } else {
+    EXPECT_FALSE(streamed_on.epochs_handed_on.has_value());
+    EXPECT_EQ(report::attitude_csv(streamed_on.epochs), report::attitude_csv(whole.epochs));
+  }
+  EXPECT_EQ(report::epochs_json(epoch_account(streamed_on)).dump(), report::epochs_json(epoch_account(whole)).dump());
   ASSERT_EQ(streamed.positions.size(), whole.positions.size());
   for (std::size_t i = 0; i < whole.positions.size(); ++i) {
     EXPECT_EQ(streamed.positions[i].data_lines, whole.positions[i].data_lines);

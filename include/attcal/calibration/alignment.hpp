@@ -10,7 +10,9 @@
 /// placed at t - latency_s. Sensor and GNSS times must be on one scale (the caller converts the
 /// sensor's UTC stamps to GPST first, with to_gpst); mixing scales throws std::invalid_argument,
 /// in every build type, because the result would otherwise be silently shifted by the leap
-/// seconds (18 s since 2017).
+/// seconds (18 s since 2017). Samples kept as SensorAngles (the diagnostics' re-alignments:
+/// aligned_at, aligned_differences and what uses them) carry no scale, so that check is made
+/// where they are formed: a field check forms them from samples already on GPST.
 ///
 /// Interpolation: per angle, between the bracketing samples a (time t_a) and b (time t_b), at
 /// the fraction f = (t - t_a) / (t_b - t_a) in [0, 1]:

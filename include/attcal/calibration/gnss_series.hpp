@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "attcal/attitude/conventions.hpp"
-#include "attcal/attitude/sample.hpp"
 #include "attcal/calibration/alignment.hpp"
 #include "attcal/time/time.hpp"
 

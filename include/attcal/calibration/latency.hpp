@@ -43,7 +43,6 @@
 #include <string>
 #include <vector>
 
-#include "attcal/attitude/sample.hpp"
 #include "attcal/calibration/alignment.hpp"
 #include "attcal/calibration/gnss_series.hpp"
 

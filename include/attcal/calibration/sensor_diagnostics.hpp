@@ -15,7 +15,6 @@
 #include <span>
 #include <vector>
 
-#include "attcal/attitude/sample.hpp"
 #include "attcal/calibration/alignment.hpp"
 #include "attcal/calibration/correction_uncertainty.hpp"
 #include "attcal/calibration/gnss_series.hpp"

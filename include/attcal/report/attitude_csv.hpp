@@ -8,8 +8,7 @@
 /// a-priori standard deviations in arc seconds; rejected epochs have empty numbers and the
 /// reason as status.
 
-#include <fmt/format.h>
-
+#include <memory>
 #include <span>
 #include <string>
 
@@ -24,14 +23,19 @@ namespace attcal::report {
 class AttitudeCsvWriter {
  public:
   explicit AttitudeCsvWriter(TextSink write);
+  ~AttitudeCsvWriter();
+  AttitudeCsvWriter(const AttitudeCsvWriter&) = delete;
+  AttitudeCsvWriter& operator=(const AttitudeCsvWriter&) = delete;
+
   /// The next epoch's row (epochs in time order).
   void add(const attitude::EpochAttitude& e);
   /// Hands on what is left; call once, after the last add().
   void finish();
 
  private:
+  struct Buffer;  // the text formatted and not yet handed on
   TextSink write_;
-  fmt::memory_buffer out_;
+  std::unique_ptr<Buffer> out_;
 };
 
 /// The whole file, handed to `write` in pieces of about kTextPieceBytes as it is formatted.

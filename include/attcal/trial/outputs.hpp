@@ -17,8 +17,10 @@
 namespace attcal::trial {
 
 /// An output file written piece by piece (report/text_sink.hpp), the folder created when missing.
-/// A file not committed (a run that stopped on an error) is removed, so that no output is left
-/// half written. Throws InputError naming the path when it cannot create or write it.
+/// The text goes to dir/name.part, renamed to dir/name when committed: a file not committed (a
+/// run that stopped on an error) is removed, so that no output is left half written and a
+/// previous run's file of that name stays as it was. Throws InputError naming the path when it
+/// cannot create, write or rename it.
 class OutputFile {
  public:
   OutputFile(const std::string& dir, const std::string& name);
@@ -28,11 +30,11 @@ class OutputFile {
 
   /// Writes the pieces handed to it; valid while the file is open.
   const report::TextSink& sink() const { return sink_; }
-  /// Flushes and closes the file, keeping it.
+  /// Flushes and closes the file and gives it its name.
   void commit();
 
  private:
-  std::string path_;
+  std::string path_, part_path_;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_;
   report::TextSink sink_;
 };
@@ -45,8 +47,8 @@ void write_output_file(const std::string& dir, const std::string& name, const st
 void write_output_file(const std::string& dir, const std::string& name,
                        const std::function<void(const report::TextSink&)>& produce);
 
-/// attitude.csv and summary.json (epoch and position-line accounting) of an attitude run of
-/// `survey`; from raw GNSS also the baselines' files and summary (baseline_outputs.hpp).
+/// attitude.csv (unless the run handed its epochs on: AttitudeRun::epochs_handed_on) and
+/// summary.json (epoch and position-line accounting) of an attitude run of `survey`; from raw GNSS also the baselines' files and summary (baseline_outputs.hpp).
 void write_attitude_outputs(const AttitudeRun& run, const io::Survey& survey, const std::string& dir);
 
 /// summary.json of a field check, as design.md specifies it.

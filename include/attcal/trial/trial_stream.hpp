@@ -15,7 +15,9 @@
 /// Two cases are handed to run_trial / run_attitude, which read the files whole: a position file
 /// whose times go back (its records must be sorted before epochs can be formed), and an input
 /// that stops the run with an InputError (so that the error, and which file it names when more
-/// than one is bad, are the ones the whole-file run gives).
+/// than one is bad, are the ones the whole-file run gives). Raw GNSS ([gnss] format = "rinex",
+/// trial/raw_gnss.hpp) and stream_trial on a survey without a sensor go to the whole-file
+/// functions from the start. In every such case the epochs are kept, not handed on.
 
 #include <cstdint>
 #include <functional>
