@@ -238,9 +238,12 @@ void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const st
                          const report::ReportAssets& assets) {
   // summary.json first: it makes the folder the two threads then write into.
   write_output_file(dir, "summary.json", trial_summary(run, survey).dump(2) + "\n");
-  // Two threads: report.html (the longest to build) on one, the rest on the other.
+  // Two threads: report.html (the longest to build) and report.md's figures on one,
+  // comparison.csv (about as long as report.html) and the rest on the other.
   std::future<void> second = std::async(std::launch::async, [&] {
     write_output_file(dir, "report.html", trial_report_html(run, survey, assets));
+    const std::string figures = (std::filesystem::path(dir) / kFiguresDir).string();
+    for (const report::Figure& f : report::trial_figures(run.differences)) write_output_file(figures, f.file, f.svg);
   });
   if (!run.attitude.epochs_handed_on) {
     write_output_file(dir, "attitude.csv",
@@ -249,8 +252,6 @@ void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const st
   write_output_file(dir, "comparison.csv",
                     [&](const report::TextSink& write) { report::write_comparison_csv(run.differences, write); });
   write_output_file(dir, "report.md", trial_report_markdown(run, survey));
-  const std::string figures = (std::filesystem::path(dir) / kFiguresDir).string();
-  for (const report::Figure& f : report::trial_figures(run.differences)) write_output_file(figures, f.file, f.svg);
   if (run.attitude.baselines) write_baseline_files(*run.attitude.baselines, baseline_output_info(survey), dir);
   second.get();
 }
