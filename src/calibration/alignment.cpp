@@ -14,6 +14,10 @@ namespace {
 
 double lerp(double a, double b, double f) { return a + f * (b - a); }
 
+// A sample's stamp, ns on its scale.
+std::int64_t stamp_ns(const attitude::AttitudeSample& s) { return s.time.ns(); }
+std::int64_t stamp_ns(const SensorAngles& s) { return s.ns; }
+
 // The sample itself, at an epoch that falls on its time (a NaN heading stays NaN).
 template <typename Sample>
 AlignedSample take(const Sample& s) {
@@ -148,22 +152,32 @@ Alignment SensorAligner::finish() {
   return std::exchange(result_, Alignment{});
 }
 
-AlignmentCursor::AlignmentCursor(std::span<const SensorAngles> sensor, const AlignOptions& options)
+template <typename Sample>
+BasicAlignmentCursor<Sample>::BasicAlignmentCursor(std::span<const Sample> sensor, const AlignOptions& options)
     : sensor_(sensor),
       options_(valid(options)),
       shift_ns_(std::llround(-options.latency_s * 1e9)) {}  // as Time::plus_seconds(-latency_s)
 
-std::size_t AlignmentCursor::next_kept(std::size_t i) const {
+template <typename Sample>
+std::int64_t BasicAlignmentCursor<Sample>::shifted_ns(std::size_t i) const {
+  return stamp_ns(sensor_[i]) + shift_ns_;
+}
+
+template <typename Sample>
+std::size_t BasicAlignmentCursor<Sample>::next_kept(std::size_t i) const {
   std::size_t j = i + 1;
-  while (j < sensor_.size() && sensor_[j].ns <= sensor_[i].ns) ++j;
+  while (j < sensor_.size() && stamp_ns(sensor_[j]) <= stamp_ns(sensor_[i])) ++j;
   return j;
 }
 
-std::optional<AlignedSample> AlignmentCursor::at(const Time& t, std::string_view* why) {
+template <typename Sample>
+std::optional<AlignedSample> BasicAlignmentCursor<Sample>::at(const Time& t, std::string_view* why) {
   const auto fail = [why](std::string_view reason) {
     if (why != nullptr) *why = reason;
     return std::optional<AlignedSample>();
   };
+  if (t.ns() < latest_epoch_ns_) return fail(kEpochTimeNotIncreasing);
+  latest_epoch_ns_ = t.ns();
   while (after_ < sensor_.size() && shifted_ns(after_) < t.ns()) {
     before_ = after_;
     after_ = next_kept(after_);
@@ -175,10 +189,12 @@ std::optional<AlignedSample> AlignmentCursor::at(const Time& t, std::string_view
   return interpolate_at(sensor_[before_], shifted_ns(before_), sensor_[after_], shifted_ns(after_), t);
 }
 
+template class BasicAlignmentCursor<SensorAngles>;
+template class BasicAlignmentCursor<attitude::AttitudeSample>;
+
 Alignment align(std::span<const Time> gnss_epochs, std::span<const attitude::AttitudeSample> sensor,
                 const AlignOptions& options) {
-  const std::vector<SensorAngles> angles = sensor_angles(sensor);
-  AlignmentCursor cursor(angles, options);
+  BasicAlignmentCursor<attitude::AttitudeSample> cursor(sensor, options);
   // Every time on the scale of the first one (used only when there is a first one).
   const TimeScale scale = !gnss_epochs.empty() ? gnss_epochs.front().scale()
                           : !sensor.empty()    ? sensor.front().time.scale()
@@ -197,15 +213,9 @@ Alignment align(std::span<const Time> gnss_epochs, std::span<const attitude::Att
     }
   }
   out.at_epoch.resize(gnss_epochs.size());
-  std::optional<std::int64_t> latest_epoch_ns;
   for (std::size_t k = 0; k < gnss_epochs.size(); ++k) {
     const Time& t = gnss_epochs[k];
     check_scale(t);
-    if (latest_epoch_ns && t.ns() < *latest_epoch_ns) {
-      out.epochs_unaligned.add(kEpochTimeNotIncreasing, k + 1);
-      continue;
-    }
-    latest_epoch_ns = t.ns();
     std::string_view why;
     out.at_epoch[k] = cursor.at(t, &why);
     if (!out.at_epoch[k]) out.epochs_unaligned.add(why, k + 1);
@@ -217,13 +227,7 @@ std::vector<std::optional<AlignedSample>> aligned_at(std::span<const Time> gnss_
                                                      std::span<const SensorAngles> sensor, const AlignOptions& options) {
   AlignmentCursor cursor(sensor, options);
   std::vector<std::optional<AlignedSample>> out(gnss_epochs.size());
-  std::optional<std::int64_t> latest_epoch_ns;
-  for (std::size_t k = 0; k < gnss_epochs.size(); ++k) {
-    const Time& t = gnss_epochs[k];
-    if (latest_epoch_ns && t.ns() < *latest_epoch_ns) continue;  // as align(): not aligned
-    latest_epoch_ns = t.ns();
-    out[k] = cursor.at(t);
-  }
+  for (std::size_t k = 0; k < gnss_epochs.size(); ++k) out[k] = cursor.at(gnss_epochs[k]);
   return out;
 }
 

@@ -19,12 +19,8 @@ std::vector<Eigen::Vector3d> aligned_differences(const GnssSeries& series, std::
                                                  const AlignOptions& options) {
   AlignmentCursor cursor(sensor, options);
   std::vector<Eigen::Vector3d> out(series.size(), Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
-  std::optional<std::int64_t> latest_epoch_ns;
   for (std::size_t k = 0; k < series.size(); ++k) {
-    const Time& t = series.time[k];
-    if (latest_epoch_ns && t.ns() < *latest_epoch_ns) continue;  // as aligned_at(): not aligned
-    latest_epoch_ns = t.ns();
-    if (const std::optional<AlignedSample> s = cursor.at(t)) out[k] = attitude_difference(*s, series.attitude[k]);
+    if (const std::optional<AlignedSample> s = cursor.at(series.time[k])) out[k] = attitude_difference(*s, series.attitude[k]);
   }
   return out;
 }

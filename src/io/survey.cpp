@@ -21,6 +21,16 @@ namespace fs = std::filesystem;
 // The RINEX system letters a survey may name: GPS, GLONASS, Galileo, BeiDou, QZSS, NavIC.
 constexpr std::string_view kSystemLetters = "GRECJI";
 
+// kSystemLetters as the messages list them: "G R E C J I".
+std::string system_letters_listed() {
+  std::string out;
+  for (const char c : kSystemLetters) {
+    if (!out.empty()) out += ' ';
+    out += c;
+  }
+  return out;
+}
+
 /// Reads one TOML table against its definition (survey_schema.hpp): keys it does not define,
 /// values of the wrong type, out of their range or not one of their words are errors naming the
 /// file and line. Reading a key the definition lacks is a programming error (std::logic_error).
@@ -259,7 +269,7 @@ void read_gnss(const TableReader& t, Survey& s) {
     for (const char c : *systems) {
       if (kSystemLetters.find(c) == std::string_view::npos) {
         throw InputError(s.path, t.line_of("systems"),
-                         "[gnss].systems: '" + std::string(1, c) + "' is not one of G R E C J I");
+                         "[gnss].systems: '" + std::string(1, c) + "' is not one of " + system_letters_listed());
       }
     }
     g.systems = *systems;
@@ -271,8 +281,8 @@ void read_gnss(const TableReader& t, Survey& s) {
                        code[1] >= '1' && code[1] <= '9' && std::isalpha(static_cast<unsigned char>(code[2]));
     if (!shape) {
       throw InputError(s.path, t.line_of("signals"),
-                       "[gnss].signals: \"" + code + "\" is not a signal code such as \"G1C\" (system G R E C J I, band, "
-                       "attribute)");
+                       "[gnss].signals: \"" + code + "\" is not a signal code such as \"G1C\" (system " +
+                           system_letters_listed() + ", band, attribute)");
     }
   }
   g.kinematic = t.choice("motion", true, {{"kinematic", true}, {"static", false}});

@@ -174,32 +174,40 @@ class SensorAligner {
   Alignment result_;
 };
 
-/// A forward walk over sensor samples in stamp order that aligns epochs of non-decreasing time one
-/// at a time by the rules above, storing nothing: what align() is made of, and the diagnostics'
-/// re-alignments at other latencies. A sample not later than the last one kept is passed over,
-/// as SensorAligner skips it (the latency shifts every stamp alike, so the samples kept do not
-/// depend on it). Epochs and samples on one scale (align() checks; the cursor cannot: the
-/// samples carry no scale).
-class AlignmentCursor {
+/// A forward walk over sensor samples in stamp order that aligns epochs one at a time by the
+/// rules above, storing nothing: what align() is made of (over the samples as read), and the
+/// diagnostics' re-alignments at other latencies (over SensorAngles). A sample not later than
+/// the last one kept is passed over, as SensorAligner skips it (the latency shifts every stamp
+/// alike, so the samples kept do not depend on it); an epoch earlier than the latest one asked
+/// is not aligned (kEpochTimeNotIncreasing), as SensorAligner counts it. Epochs and samples on
+/// one scale (align() checks; the cursor does not, and SensorAngles carry no scale).
+template <typename Sample>
+class BasicAlignmentCursor {
  public:
   /// `sensor` must outlive the cursor. Throws InputError when the options are invalid.
-  AlignmentCursor(std::span<const SensorAngles> sensor, const AlignOptions& options);
+  BasicAlignmentCursor(std::span<const Sample> sensor, const AlignOptions& options);
 
-  /// The sensor at epoch t, t not earlier than the previous call's; nullopt where the epoch is not
-  /// aligned, with the reason (kSensorGap, kOutsideSensorSpan) in *why when given.
+  /// The sensor at epoch t; nullopt where the epoch is not aligned, with the reason
+  /// (kSensorGap, kOutsideSensorSpan, kEpochTimeNotIncreasing) in *why when given.
   std::optional<AlignedSample> at(const Time& t, std::string_view* why = nullptr);
 
  private:
-  std::int64_t shifted_ns(std::size_t i) const { return sensor_[i].ns + shift_ns_; }
+  std::int64_t shifted_ns(std::size_t i) const;
   std::size_t next_kept(std::size_t i) const;
 
-  std::span<const SensorAngles> sensor_;
+  std::span<const Sample> sensor_;
   AlignOptions options_;
   std::int64_t shift_ns_ = 0;  // added to each stamp: -latency_s, as SensorAligner::push applies it
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
   std::size_t before_ = kNone;  // the kept sample before after_, kNone while there is none
-  std::size_t after_ = 0;       // the first kept sample not earlier than the last epoch asked
+  std::size_t after_ = 0;       // the first kept sample not earlier than the latest epoch asked
+  std::int64_t latest_epoch_ns_ = std::numeric_limits<std::int64_t>::min();
 };
+
+/// The diagnostics' cursor, over the samples they keep.
+using AlignmentCursor = BasicAlignmentCursor<SensorAngles>;
+extern template class BasicAlignmentCursor<SensorAngles>;
+extern template class BasicAlignmentCursor<attitude::AttitudeSample>;
 
 /// The sensor's attitude at each GNSS epoch, walked with an AlignmentCursor: the result of a
 /// SensorAligner fed every epoch, then every sample.
