@@ -164,7 +164,10 @@ TEST(Autocorrelation, LagsBeyondAShortSpanAreExactlyZeroByFftToo) {
   const std::size_t max_lag = 1500;
   const std::vector<double> rho = autocorrelation(s.x, s.index, max_lag);
   const std::vector<double> expected = brute_force_rho(s, last_lag);
-  for (std::size_t k = 0; k <= last_lag; ++k) ASSERT_NEAR(rho[k], expected[k], 1e-12) << "lag " << k;  // n eps = 3e-14
+  // Relative to g(0), as above: the direct sums' rounding at most n u (u = 2^-53, n the values,
+  // about 270: 3e-14), the FFT's about u log2(2048) for its one block.
+  const double bound = (static_cast<double>(s.x.size()) + 11.0) * 0x1p-53;
+  for (std::size_t k = 0; k <= last_lag; ++k) ASSERT_NEAR(rho[k], expected[k], bound) << "lag " << k;
   for (std::size_t k = last_lag + 1; k <= max_lag; ++k) ASSERT_EQ(rho[k], 0.0) << "lag " << k;
 }
 
