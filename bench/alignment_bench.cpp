@@ -8,10 +8,12 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <filesystem>
 #include <vector>
 
 #include "attcal/attitude/sample.hpp"
 #include "attcal/calibration/alignment.hpp"
+#include "attcal/calibration/sample_store.hpp"
 #include "attcal/core/angle.hpp"
 
 namespace attcal::calibration {
@@ -72,7 +74,8 @@ void BM_StreamingAlignerPerSample(benchmark::State& state) {
 BENCHMARK(BM_StreamingAlignerPerSample)->Unit(benchmark::kMillisecond);
 
 // The walk the diagnostics re-align with (one per latency tried): the same sensor and 10 Hz
-// epochs, items/s = epochs/s.
+// epochs, items/s = epochs/s; the samples in memory (argument 0) or spilled to a temporary file
+// (argument 1: read back through the window as a trial reads them).
 void BM_AlignmentCursorPerEpoch(benchmark::State& state) {
   const std::vector<attitude::AttitudeSample> s = sensor();
   std::vector<Time> epochs;
@@ -80,18 +83,21 @@ void BM_AlignmentCursorPerEpoch(benchmark::State& state) {
        t = Time(t.ns() + kEpochStepNs, TimeScale::gpst)) {
     epochs.push_back(t);
   }
-  const std::vector<SensorAngles> angles = sensor_angles(s);
+  SampleStore store = state.range(0) == 0 ? SampleStore() : SampleStore::spilled_to(std::filesystem::temp_directory_path());
+  for (const attitude::AttitudeSample& x : s) store.push_back(sensor_angles(x));
   double sink = 0.0;
   for (auto _ : state) {
-    AlignmentCursor cursor(angles, AlignOptions{});
+    SampleWindow window(store);
+    AlignmentCursor cursor(window, AlignOptions{});
     for (const Time& t : epochs) {
       if (const std::optional<AlignedSample> a = cursor.at(t)) sink += a->pitch_rad;
+      window.release_before(cursor.first_needed());
     }
   }
   benchmark::DoNotOptimize(sink);
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(epochs.size()));
 }
-BENCHMARK(BM_AlignmentCursorPerEpoch)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AlignmentCursorPerEpoch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace attcal::calibration

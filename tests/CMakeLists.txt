@@ -29,6 +29,7 @@ attcal_test(attitude_test SOURCES attitude/conventions_test.cpp attitude/direct_
             attitude/weak_geometry_test.cpp
             LIBS attcal::attitude)
 attcal_test(calibration_test SOURCES calibration/alignment_test.cpp calibration/comparison_test.cpp
+            calibration/sample_store_test.cpp
             calibration/dms_test.cpp calibration/statistics_test.cpp LIBS attcal::calibration)
 attcal_test(calibration_diagnostics_test SOURCES calibration/autocorrelation_test.cpp
             calibration/correction_uncertainty_test.cpp calibration/latency_test.cpp calibration/misalignment_test.cpp

@@ -69,13 +69,6 @@ AlignedSample interpolate(const attitude::AttitudeSample& a, const attitude::Att
   return interpolate_at(a, a.time.ns(), b, b.time.ns(), t);
 }
 
-std::vector<SensorAngles> sensor_angles(std::span<const attitude::AttitudeSample> samples) {
-  std::vector<SensorAngles> out;
-  out.reserve(samples.size());
-  for (const attitude::AttitudeSample& s : samples) out.push_back(sensor_angles(s));
-  return out;
-}
-
 SensorAligner::SensorAligner(const AlignOptions& options) : options_(valid(options)) {}
 
 void SensorAligner::check_scale(const Time& t) {
@@ -152,49 +145,55 @@ Alignment SensorAligner::finish() {
   return std::exchange(result_, Alignment{});
 }
 
-template <typename Sample>
-BasicAlignmentCursor<Sample>::BasicAlignmentCursor(std::span<const Sample> sensor, const AlignOptions& options)
-    : sensor_(sensor),
+template <typename Source>
+BasicAlignmentCursor<Source>::BasicAlignmentCursor(Source& sensor, const AlignOptions& options)
+    : sensor_(&sensor),
       options_(valid(options)),
       shift_ns_(std::llround(-options.latency_s * 1e9)) {}  // as Time::plus_seconds(-latency_s)
 
-template <typename Sample>
-std::int64_t BasicAlignmentCursor<Sample>::shifted_ns(std::size_t i) const {
-  return stamp_ns(sensor_[i]) + shift_ns_;
+template <typename Source>
+std::int64_t BasicAlignmentCursor<Source>::shifted_ns(std::size_t i) const {
+  return stamp_ns((*sensor_)[i]) + shift_ns_;
 }
 
-template <typename Sample>
-std::size_t BasicAlignmentCursor<Sample>::next_kept(std::size_t i) const {
+template <typename Source>
+std::size_t BasicAlignmentCursor<Source>::next_kept(std::size_t i) const {
+  const std::int64_t kept_ns = stamp_ns((*sensor_)[i]);
   std::size_t j = i + 1;
-  while (j < sensor_.size() && stamp_ns(sensor_[j]) <= stamp_ns(sensor_[i])) ++j;
+  while (j < sensor_->size() && stamp_ns((*sensor_)[j]) <= kept_ns) ++j;
   return j;
 }
 
-template <typename Sample>
-std::optional<AlignedSample> BasicAlignmentCursor<Sample>::at(const Time& t, std::string_view* why) {
+template <typename Source>
+std::optional<AlignedSample> BasicAlignmentCursor<Source>::at(const Time& t, std::string_view* why) {
   const auto fail = [why](std::string_view reason) {
     if (why != nullptr) *why = reason;
     return std::optional<AlignedSample>();
   };
   if (t.ns() < latest_epoch_ns_) return fail(kEpochTimeNotIncreasing);
   latest_epoch_ns_ = t.ns();
-  while (after_ < sensor_.size() && shifted_ns(after_) < t.ns()) {
+  const std::size_t n = sensor_->size();
+  while (after_ < n && shifted_ns(after_) < t.ns()) {
     before_ = after_;
     after_ = next_kept(after_);
   }
-  if (after_ == sensor_.size()) return fail(kOutsideSensorSpan);
-  if (shifted_ns(after_) == t.ns()) return take(sensor_[after_]);
+  if (after_ == n) return fail(kOutsideSensorSpan);
+  if (shifted_ns(after_) == t.ns()) return take((*sensor_)[after_]);
   if (before_ == kNone) return fail(kOutsideSensorSpan);
-  if (gap_exceeds_limit(options_, shifted_ns(before_), shifted_ns(after_))) return fail(kSensorGap);
-  return interpolate_at(sensor_[before_], shifted_ns(before_), sensor_[after_], shifted_ns(after_), t);
+  // Copies: a window's references last only until it next reads.
+  const auto a = (*sensor_)[before_];
+  const auto b = (*sensor_)[after_];
+  const std::int64_t a_ns = stamp_ns(a) + shift_ns_, b_ns = stamp_ns(b) + shift_ns_;
+  if (gap_exceeds_limit(options_, a_ns, b_ns)) return fail(kSensorGap);
+  return interpolate_at(a, a_ns, b, b_ns, t);
 }
 
-template class BasicAlignmentCursor<SensorAngles>;
-template class BasicAlignmentCursor<attitude::AttitudeSample>;
+template class BasicAlignmentCursor<SampleWindow>;
+template class BasicAlignmentCursor<std::span<const attitude::AttitudeSample>>;
 
 Alignment align(std::span<const Time> gnss_epochs, std::span<const attitude::AttitudeSample> sensor,
                 const AlignOptions& options) {
-  BasicAlignmentCursor<attitude::AttitudeSample> cursor(sensor, options);
+  BasicAlignmentCursor<std::span<const attitude::AttitudeSample>> cursor(sensor, options);
   // Every time on the scale of the first one (used only when there is a first one).
   const TimeScale scale = !gnss_epochs.empty() ? gnss_epochs.front().scale()
                           : !sensor.empty()    ? sensor.front().time.scale()
@@ -223,11 +222,15 @@ Alignment align(std::span<const Time> gnss_epochs, std::span<const attitude::Att
   return out;
 }
 
-std::vector<std::optional<AlignedSample>> aligned_at(std::span<const Time> gnss_epochs,
-                                                     std::span<const SensorAngles> sensor, const AlignOptions& options) {
-  AlignmentCursor cursor(sensor, options);
+std::vector<std::optional<AlignedSample>> aligned_at(std::span<const Time> gnss_epochs, const SampleStore& sensor,
+                                                     const AlignOptions& options) {
+  SampleWindow window(sensor);
+  AlignmentCursor cursor(window, options);
   std::vector<std::optional<AlignedSample>> out(gnss_epochs.size());
-  for (std::size_t k = 0; k < gnss_epochs.size(); ++k) out[k] = cursor.at(gnss_epochs[k]);
+  for (std::size_t k = 0; k < gnss_epochs.size(); ++k) {
+    out[k] = cursor.at(gnss_epochs[k]);
+    window.release_before(cursor.first_needed());
+  }
   return out;
 }
 

@@ -15,12 +15,14 @@ Eigen::Vector3d attitude_difference(const AlignedSample& s, const attitude::Mari
   return {wrap_pi(s.heading_rad - g.heading_rad), s.pitch_rad - g.pitch_rad, s.roll_rad - g.roll_rad};
 }
 
-std::vector<Eigen::Vector3d> aligned_differences(const GnssSeries& series, std::span<const SensorAngles> sensor,
+std::vector<Eigen::Vector3d> aligned_differences(const GnssSeries& series, const SampleStore& sensor,
                                                  const AlignOptions& options) {
-  AlignmentCursor cursor(sensor, options);
+  SampleWindow window(sensor);
+  AlignmentCursor cursor(window, options);
   std::vector<Eigen::Vector3d> out(series.size(), Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
   for (std::size_t k = 0; k < series.size(); ++k) {
     if (const std::optional<AlignedSample> s = cursor.at(series.time[k])) out[k] = attitude_difference(*s, series.attitude[k]);
+    window.release_before(cursor.first_needed());
   }
   return out;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "attcal/calibration/latency.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "attcal/calibration/autocorrelation.hpp"
@@ -44,9 +45,9 @@ AngleSums angle_sums(std::span<const Eigen::Vector3d> difference, std::span<cons
 // Pooled pitch/roll correlation of sensor and GNSS with the sensor aligned at each of `at`,
 // walked twice (the means, then the centred sums) without keeping the alignments. Every epoch
 // is aligned at all of `at` before the next, so that the samples near it, which each of the
-// shifted alignments reads, come from memory once per walk instead of once per shift; each
-// shift's sums add the same terms in the same order as a walk of its own.
-std::vector<double> pooled_correlations(const GnssSeries& series, std::span<const SensorAngles> sensor,
+// shifted alignments reads, are read once per walk (through one window) instead of once per
+// shift; each shift's sums add the same terms in the same order as a walk of its own.
+std::vector<double> pooled_correlations(const GnssSeries& series, const SampleStore& sensor,
                                         std::span<const AlignOptions> at) {
   const auto gnss_angle = [&](std::size_t k, int a) {
     return a == 0 ? series.attitude[k].pitch_rad : series.attitude[k].roll_rad;
@@ -58,14 +59,22 @@ std::vector<double> pooled_correlations(const GnssSeries& series, std::span<cons
     double cov[2] = {}, vs[2] = {}, vg[2] = {};
   };
   std::vector<Sums> sums(at.size());
-  const auto cursors = [&] {
+  const auto cursors = [&](SampleWindow& window) {
     std::vector<AlignmentCursor> c;
     c.reserve(at.size());
-    for (const AlignOptions& o : at) c.emplace_back(sensor, o);
+    for (const AlignOptions& o : at) c.emplace_back(window, o);
     return c;
   };
-  std::vector<AlignmentCursor> means = cursors();
+  // The samples the slowest of the cursors may still read.
+  const auto release = [](SampleWindow& window, const std::vector<AlignmentCursor>& c) {
+    std::size_t first = window.size();
+    for (const AlignmentCursor& cursor : c) first = std::min(first, cursor.first_needed());
+    window.release_before(first);
+  };
+  SampleWindow means_window(sensor);
+  std::vector<AlignmentCursor> means = cursors(means_window);
   for (std::size_t k = 0; k < series.size(); ++k) {
+    release(means_window, means);
     for (std::size_t c = 0; c < at.size(); ++c) {
       const std::optional<AlignedSample> s = means[c].at(series.time[k]);
       for (int a = 0; s && a < 2; ++a) {
@@ -82,8 +91,10 @@ std::vector<double> pooled_correlations(const GnssSeries& series, std::span<cons
       m.mg[a] /= static_cast<double>(m.n[a]);
     }
   }
-  std::vector<AlignmentCursor> centred = cursors();
+  SampleWindow centred_window(sensor);
+  std::vector<AlignmentCursor> centred = cursors(centred_window);
   for (std::size_t k = 0; k < series.size(); ++k) {
+    release(centred_window, centred);
     for (std::size_t c = 0; c < at.size(); ++c) {
       const std::optional<AlignedSample> s = centred[c].at(series.time[k]);
       Sums& m = sums[c];
@@ -187,7 +198,7 @@ LatencyFit fit_latency(const GnssSeries& series, std::span<const Eigen::Vector3d
   return fit;
 }
 
-LatencyEstimate estimate_latency(const GnssSeries& series, std::span<const SensorAngles> sensor,
+LatencyEstimate estimate_latency(const GnssSeries& series, const SampleStore& sensor,
                                  const AlignOptions& configured, const LatencyOptions& options) {
   std::string why;
   if (!configured.is_valid(&why)) throw InputError("latency estimate: " + why);

@@ -74,7 +74,7 @@ double SensitivityMean::systematic_sd(int a, double sigma_m) const {
   return sigma_m * (sum_[a] / static_cast<double>(n_[a])).norm();
 }
 
-SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::vector<SensorAngles> sensor,
+SensorDiagnostics diagnose_sensor(const GnssSeries& series, SampleStore sensor,
                                   const AlignOptions& configured, const SurveyPropagation* survey) {
   SensorDiagnostics out;
   const TimeGrid grid = time_grid(series.time);
@@ -88,7 +88,7 @@ SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::vector<SensorAn
   // The misalignment needs the sensor at the epochs alone, not the differences; the samples are
   // not needed after that.
   const std::vector<std::optional<AlignedSample>> at_corrected = aligned_at(series.time, sensor, corrected);
-  std::vector<SensorAngles>().swap(sensor);
+  sensor = SampleStore();
   out.misalignment = estimate_misalignment(series.attitude, at_corrected, grid.index);
   return out;
 }

@@ -102,7 +102,7 @@ calibration::AlignOptions align_options(const io::SensorSection& options) {
   return a;
 }
 
-void complete_comparison(TrialRun& run, std::vector<calibration::SensorAngles> samples,
+void complete_comparison(TrialRun& run, calibration::SampleStore samples,
                          calibration::Alignment alignment, const calibration::SurveyPropagation* propagation,
                          std::span<const std::optional<double>> speed, const io::SensorSection& options,
                          const io::SoundingsSection& soundings) {
@@ -180,7 +180,7 @@ TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::Se
   const std::vector<Time>& solved_times = run.solved.series.time;
   calibration::Alignment alignment = calibration::align(solved_times, samples, detail::align_options(options));
   // What the diagnostics re-align, in the compact form a streamed run keeps.
-  std::vector<calibration::SensorAngles> angles = calibration::sensor_angles(samples);
+  calibration::SampleStore angles = calibration::sensor_angles(samples);
   std::vector<attitude::AttitudeSample>().swap(samples);
 
   std::optional<calibration::SurveyPropagation> propagation;

@@ -48,7 +48,7 @@ calibration::AlignOptions align_options(const io::SensorSection& options);
 /// (`propagation` may be nullptr), the bins with `speed` (per solved epoch, or empty) and the
 /// soundings. The alignment's samples are released once compared, before the diagnostics, and
 /// `samples` by the diagnostics (diagnose_sensor).
-void complete_comparison(TrialRun& run, std::vector<calibration::SensorAngles> samples,
+void complete_comparison(TrialRun& run, calibration::SampleStore samples,
                          calibration::Alignment alignment, const calibration::SurveyPropagation* propagation,
                          std::span<const std::optional<double>> speed, const io::SensorSection& options,
                          const io::SoundingsSection& soundings);

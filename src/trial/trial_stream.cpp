@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdlib>
 #include <deque>
 #include <exception>
 #include <filesystem>
@@ -38,6 +39,12 @@ struct TimesGoBack {};
 
 // StreamOptions::epochs threw: the run ends with its exception, not handed on.
 struct HandOnFailed {
+  std::exception_ptr error;
+};
+
+// The sensor's samples could not be spilled to, or read back from, their temporary file: the
+// run ends with that error (a whole-file run would keep them in memory instead, silently).
+struct SpillFailed {
   std::exception_ptr error;
 };
 
@@ -233,6 +240,7 @@ class StreamedRun {
     attitude_.geometry = settings.geometry;
     min_quality_ = settings.solve.min_quality;
     if (with_sensor_) {
+      if (options_.spill_samples) spill_samples();
       aligner_.emplace(detail::align_options(*survey_.sensor));
       latency_s_ = survey_.sensor->latency_s;
       attitude_.streamed.emplace();
@@ -288,8 +296,13 @@ class StreamedRun {
       for (const std::size_t number : out.solved.number) solved_speed.push_back(speed[number - 1]);
     }
     const calibration::SurveyPropagation propagation{{}, out.attitude.geometry.survey_sigma_m, std::move(mean_)};
-    detail::complete_comparison(out, std::move(samples_), std::move(alignment), &propagation, solved_speed, *survey_.sensor,
-                                survey_.soundings);
+    try {
+      // Its inputs read, the run's one source of an InputError is the spilled samples.
+      detail::complete_comparison(out, std::move(samples_), std::move(alignment), &propagation, solved_speed,
+                                  *survey_.sensor, survey_.soundings);
+    } catch (const InputError&) {
+      throw SpillFailed{std::current_exception()};
+    }
     return out;
   }
 
@@ -423,10 +436,29 @@ class StreamedRun {
 
   static std::size_t reserve_for(std::size_t estimate) { return estimate + estimate / 32 + 1024; }
 
+  // The samples to a temporary file in the system's temporary folder (TMPDIR, else /tmp).
+  void spill_samples() {
+    try {
+      std::error_code error;
+      const std::filesystem::path folder = std::filesystem::temp_directory_path(error);
+      if (error) {
+        throw InputError(std::getenv("TMPDIR") != nullptr ? std::getenv("TMPDIR") : "", 0,
+                         "no temporary folder for the sensor's samples (TMPDIR names it): " + error.message());
+      }
+      samples_ = calibration::SampleStore::spilled_to(folder);
+    } catch (const InputError&) {
+      throw SpillFailed{std::current_exception()};
+    }
+  }
+
   void push_sample(const attitude::AttitudeSample& s) {
     if (samples_.empty()) samples_.reserve(reserve_for(sensor_->estimate_items(sensor_bytes_)));
     aligner_->push(s);
-    samples_.push_back(calibration::sensor_angles(s));
+    try {
+      samples_.push_back(calibration::sensor_angles(s));
+    } catch (const InputError&) {
+      throw SpillFailed{std::current_exception()};
+    }
     settle_ready();
   }
 
@@ -477,7 +509,7 @@ class StreamedRun {
   std::unique_ptr<SensorReader> sensor_;
   const attitude::AttitudeSample* pending_sample_ = nullptr;
   std::optional<calibration::SensorAligner> aligner_;
-  std::vector<calibration::SensorAngles> samples_;  // on GPST, for the diagnostics
+  calibration::SampleStore samples_;  // on GPST, for the diagnostics
   std::deque<Unsettled> unsettled_;
   calibration::SensitivityMean mean_;
 };
@@ -500,6 +532,8 @@ TrialRun stream_trial(const io::Survey& survey, const StreamOptions& options) {
   } catch (const InputError&) {
   } catch (const HandOnFailed& f) {
     std::rethrow_exception(f.error);
+  } catch (const SpillFailed& f) {
+    std::rethrow_exception(f.error);
   }
   return run_trial(survey);
 }
@@ -511,6 +545,8 @@ AttitudeRun stream_attitude(const io::Survey& survey, const StreamOptions& optio
   } catch (const TimesGoBack&) {
   } catch (const InputError&) {
   } catch (const HandOnFailed& f) {
+    std::rethrow_exception(f.error);
+  } catch (const SpillFailed& f) {
     std::rethrow_exception(f.error);
   }
   return run_attitude(survey);

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <vector>
 
 #include "synthetic_motion.hpp"
 
@@ -90,6 +92,29 @@ TEST(Latency, OneFitIsBiasedByTheRatesButTheIterationIsNot) {
   ASSERT_TRUE(est.ok) << est.why;
   EXPECT_NEAR(est.estimate_s, 0.2, 2e-3) << "sd " << est.sd_s;
   EXPECT_GT(est.iterations, 2);
+}
+
+TEST(Latency, SamplesSpilledToAFileGiveTheEstimateOfSamplesInMemory) {
+  // 20 000 samples: more than one of the windows' read chunks, read by the curve's cursors
+  // through one window per thread; every number the same, bit for bit.
+  const GnssSeries gnss = testing::gnss_series(600.0, 0.2, arcsec_to_rad(20.0), 7);
+  SensorErrors e;
+  e.tau_s = 0.07;
+  e.noise_rad = {arcsec_to_rad(60.0), arcsec_to_rad(30.0), arcsec_to_rad(30.0)};
+  const std::vector<SensorAngles> sensor = sensor_angles(testing::sensor_log(600.0, 0.03, e, 8));
+  SampleStore spilled = SampleStore::spilled_to(std::filesystem::temp_directory_path());
+  for (const SensorAngles& s : sensor) spilled.push_back(s);
+  const LatencyEstimate in_memory = estimate_latency(gnss, SampleStore(sensor), AlignOptions{});
+  const LatencyEstimate from_file = estimate_latency(gnss, spilled, AlignOptions{});
+  ASSERT_TRUE(in_memory.ok) << in_memory.why;
+  EXPECT_EQ(from_file.estimate_s, in_memory.estimate_s);
+  EXPECT_EQ(from_file.sd_s, in_memory.sd_s);
+  EXPECT_EQ(from_file.iterations, in_memory.iterations);
+  ASSERT_EQ(from_file.curve.size(), in_memory.curve.size());
+  for (std::size_t i = 0; i < in_memory.curve.size(); ++i) {
+    EXPECT_EQ(from_file.curve[i].correlation, in_memory.curve[i].correlation) << i;
+  }
+  EXPECT_EQ(from_file.curve_peak_s, in_memory.curve_peak_s);
 }
 
 TEST(Latency, NoMotionIsNotAnEstimate) {

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -214,6 +216,77 @@ TEST(StreamTrial, AnErrorOfWhatTheEpochsAreHandedToEndsTheRun) {
     EXPECT_EQ(std::string(e.what()), "out/attitude.csv: cannot write");
   }
   EXPECT_EQ(handed, 100u);  // not run again from the whole files
+}
+
+// TMPDIR names `folder` while it lives.
+class TemporaryFolderAs {
+ public:
+  explicit TemporaryFolderAs(const fs::path& folder) {
+    if (const char* was = std::getenv("TMPDIR")) was_ = was;
+    ::setenv("TMPDIR", folder.c_str(), 1);
+  }
+  ~TemporaryFolderAs() {
+    if (was_) {
+      ::setenv("TMPDIR", was_->c_str(), 1);
+    } else {
+      ::unsetenv("TMPDIR");
+    }
+  }
+  TemporaryFolderAs(const TemporaryFolderAs&) = delete;
+  TemporaryFolderAs& operator=(const TemporaryFolderAs&) = delete;
+
+ private:
+  std::optional<std::string> was_;
+};
+
+// How many of this process's open files are the sensor's samples spilled to `folder` (open,
+// removed from the folder).
+std::size_t spilled_files_open(const fs::path& folder) {
+  std::size_t n = 0;
+  for (const fs::directory_entry& fd : fs::directory_iterator("/proc/self/fd")) {
+    std::error_code error;
+    const std::string target = fs::read_symlink(fd.path(), error).string();
+    if (!error && target.rfind((folder / "attcal-samples-").string(), 0) == 0 &&
+        target.find("(deleted)") != std::string::npos) {
+      ++n;
+    }
+  }
+  return n;
+}
+
+TEST(StreamTrial, TheSamplesSpilledToATemporaryFileGiveTheResultsOfSamplesInMemory) {
+  // 600 s of a 33 Hz sensor: about 20 000 samples, more than are written to the file at once.
+  const io::Survey survey = simulated(base(600.0, 2.0));
+  const fs::path folder = sim::testing::fresh_dir("_spill");
+  StreamOptions in_memory;
+  in_memory.spill_samples = false;
+  const std::string expected = results(stream_trial(survey, in_memory), survey);
+  EXPECT_EQ(expected, results(run_trial(survey), survey));
+  const TemporaryFolderAs tmpdir(folder);
+  StreamOptions spilled;
+  std::size_t open_during = 0, seen_in_folder = 0;
+  spilled.progress = [&](const StreamProgress&) {
+    open_during = std::max(open_during, spilled_files_open(folder));
+    if (!fs::is_empty(folder)) ++seen_in_folder;
+  };
+  EXPECT_EQ(results(stream_trial(survey, spilled), survey), expected);
+  EXPECT_EQ(open_during, 1u);     // the samples were in the file
+  EXPECT_EQ(seen_in_folder, 0u);  // which was never in the folder
+  EXPECT_EQ(spilled_files_open(folder), 0u);
+  EXPECT_TRUE(fs::is_empty(folder));
+}
+
+TEST(StreamTrial, ATemporaryFolderThatCannotTakeTheSamplesIsNamed) {
+  const io::Survey survey = simulated(base(30.0, 1.0));
+  const fs::path missing = fs::path(sim::testing::fresh_dir("_spill")) / "no such folder";
+  const TemporaryFolderAs tmpdir(missing);
+  try {
+    stream_trial(survey);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), missing.string()) << e.what();
+    EXPECT_NE(e.message().find("TMPDIR"), std::string::npos) << e.what();
+  }
 }
 
 TEST(StreamTrial, ProgressEndsWithEveryInputByteRead) {

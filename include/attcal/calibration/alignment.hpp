@@ -50,6 +50,7 @@
 #include <vector>
 
 #include "attcal/attitude/sample.hpp"
+#include "attcal/calibration/sample_store.hpp"
 #include "attcal/core/tally.hpp"
 #include "attcal/time/time.hpp"
 
@@ -94,24 +95,6 @@ struct Alignment {
 /// Interpolation of two sensor samples at time t (the rule above), t_a <= t <= t_b and
 /// t_a < t_b, all on one scale; the samples' times are taken as given (latency already applied).
 AlignedSample interpolate(const attitude::AttitudeSample& a, const attitude::AttitudeSample& b, const Time& t);
-
-/// A sensor sample as the re-alignments read it: its stamp, nanoseconds on the samples' one
-/// scale (as logged, no latency applied), and its marine angles, radians, NaN where absent.
-/// 32 bytes against AttitudeSample's 48: the form in which a field check keeps every sample for
-/// the diagnostics, which re-align the sensor at other latencies.
-struct SensorAngles {
-  std::int64_t ns = 0;
-  double heading_rad = std::numeric_limits<double>::quiet_NaN();
-  double pitch_rad = std::numeric_limits<double>::quiet_NaN();
-  double roll_rad = std::numeric_limits<double>::quiet_NaN();
-};
-
-/// A sample's stamp and angles.
-inline SensorAngles sensor_angles(const attitude::AttitudeSample& s) {
-  return {s.time.ns(), s.heading_rad, s.pitch_rad, s.roll_rad};
-}
-/// Every sample's, in the same order.
-std::vector<SensorAngles> sensor_angles(std::span<const attitude::AttitudeSample> samples);
 
 /// Streaming alignment. Feed the GNSS epoch times in order with add_epoch and the sensor samples
 /// in stamp order with push, interleaved in any way that adds each epoch before the SECOND sensor
@@ -175,27 +158,32 @@ class SensorAligner {
 };
 
 /// A forward walk over sensor samples in stamp order that aligns epochs one at a time by the
-/// rules above, storing nothing: what align() is made of (over the samples as read), and the
-/// diagnostics' re-alignments at other latencies (over SensorAngles). A sample not later than
-/// the last one kept is passed over, as SensorAligner skips it (the latency shifts every stamp
-/// alike, so the samples kept do not depend on it); an epoch earlier than the latest one asked
-/// is not aligned (kEpochTimeNotIncreasing), as SensorAligner counts it. Epochs and samples on
-/// one scale (align() checks; the cursor does not, and SensorAngles carry no scale).
-template <typename Sample>
+/// rules above, storing nothing: what align() is made of (over the samples as read, a
+/// std::span<const attitude::AttitudeSample>), and the diagnostics' re-alignments at other
+/// latencies (over a SampleStore, through a SampleWindow). A sample not later than the last one
+/// kept is passed over, as SensorAligner skips it (the latency shifts every stamp alike, so the
+/// samples kept do not depend on it); an epoch earlier than the latest one asked is not aligned
+/// (kEpochTimeNotIncreasing), as SensorAligner counts it. Epochs and samples on one scale
+/// (align() checks; the cursor does not, and SensorAngles carry no scale).
+template <typename Source>
 class BasicAlignmentCursor {
  public:
   /// `sensor` must outlive the cursor. Throws InputError when the options are invalid.
-  BasicAlignmentCursor(std::span<const Sample> sensor, const AlignOptions& options);
+  BasicAlignmentCursor(Source& sensor, const AlignOptions& options);
 
   /// The sensor at epoch t; nullopt where the epoch is not aligned, with the reason
   /// (kSensorGap, kOutsideSensorSpan, kEpochTimeNotIncreasing) in *why when given.
   std::optional<AlignedSample> at(const Time& t, std::string_view* why = nullptr);
 
+  /// The first sample a later call to at() may read: a SampleWindow walked by this cursor alone
+  /// may release the samples before it.
+  std::size_t first_needed() const { return before_ == kNone ? after_ : before_; }
+
  private:
   std::int64_t shifted_ns(std::size_t i) const;
   std::size_t next_kept(std::size_t i) const;
 
-  std::span<const Sample> sensor_;
+  Source* sensor_;
   AlignOptions options_;
   std::int64_t shift_ns_ = 0;  // added to each stamp: -latency_s, as SensorAligner::push applies it
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
@@ -205,9 +193,9 @@ class BasicAlignmentCursor {
 };
 
 /// The diagnostics' cursor, over the samples they keep.
-using AlignmentCursor = BasicAlignmentCursor<SensorAngles>;
-extern template class BasicAlignmentCursor<SensorAngles>;
-extern template class BasicAlignmentCursor<attitude::AttitudeSample>;
+using AlignmentCursor = BasicAlignmentCursor<SampleWindow>;
+extern template class BasicAlignmentCursor<SampleWindow>;
+extern template class BasicAlignmentCursor<std::span<const attitude::AttitudeSample>>;
 
 /// The sensor's attitude at each GNSS epoch, walked with an AlignmentCursor: the result of a
 /// SensorAligner fed every epoch, then every sample.
@@ -218,10 +206,11 @@ Alignment align(std::span<const Time> gnss_epochs, std::span<const attitude::Att
                 const AlignOptions& options);
 
 /// The sensor at each GNSS epoch, in the order given (Alignment::at_epoch of align() for the
-/// same samples), nullopt where not aligned: the diagnostics' re-alignment of samples kept as
-/// SensorAngles, on the epochs' scale, in stamp order (an epoch earlier than one before it is
-/// not aligned, as in align()). Throws InputError when the options are invalid.
-std::vector<std::optional<AlignedSample>> aligned_at(std::span<const Time> gnss_epochs,
-                                                     std::span<const SensorAngles> sensor, const AlignOptions& options);
+/// same samples), nullopt where not aligned: the diagnostics' re-alignment of the samples they
+/// keep, on the epochs' scale, in stamp order (an epoch earlier than one before it is not
+/// aligned, as in align()). Throws InputError when the options are invalid or a spilled log
+/// cannot be read.
+std::vector<std::optional<AlignedSample>> aligned_at(std::span<const Time> gnss_epochs, const SampleStore& sensor,
+                                                     const AlignOptions& options);
 
 }  // namespace attcal::calibration

@@ -34,7 +34,7 @@ Eigen::Vector3d attitude_difference(const AlignedSample& sensor, const attitude:
 /// (its latency_s is the one tried) and differences it: (heading, pitch, roll) of sensor - GNSS
 /// at every epoch of the series, radians, NaN where absent or not aligned. The aligned samples
 /// themselves are not kept (aligned_at() gives them). Throws as aligned_at() does.
-std::vector<Eigen::Vector3d> aligned_differences(const GnssSeries& series, std::span<const SensorAngles> sensor,
+std::vector<Eigen::Vector3d> aligned_differences(const GnssSeries& series, const SampleStore& sensor,
                                                  const AlignOptions& options);
 
 /// Angular rates of the GNSS attitude by central differences (rad/s, marine angles: heading

@@ -99,7 +99,7 @@ struct LatencyEstimate {
 /// The latency estimate for a sensor (stamps on the series' scale, in stamp order) against the
 /// series; `configured` carries the survey's latency_s and max_gap_s. Throws InputError when
 /// the options are invalid.
-LatencyEstimate estimate_latency(const GnssSeries& series, std::span<const SensorAngles> sensor,
+LatencyEstimate estimate_latency(const GnssSeries& series, const SampleStore& sensor,
                                  const AlignOptions& configured, const LatencyOptions& options = {});
 
 }  // namespace attcal::calibration

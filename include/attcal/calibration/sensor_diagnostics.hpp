@@ -64,7 +64,7 @@ struct SensorDiagnostics {
 /// once the last re-alignment is done (before the misalignment's iterations, the longest step,
 /// so that a trial's largest vectors are not held at once); configured: the survey's latency_s
 /// and max_gap_s; survey: nullptr when the propagation is not known.
-SensorDiagnostics diagnose_sensor(const GnssSeries& series, std::vector<SensorAngles> sensor,
+SensorDiagnostics diagnose_sensor(const GnssSeries& series, SampleStore sensor,
                                   const AlignOptions& configured, const SurveyPropagation* survey);
 
 }  // namespace attcal::calibration

@@ -5,9 +5,10 @@
 /// by block on a thread of its own, the antennas' records merged by time into epochs, the epochs
 /// solved in blocks on every core, and the sensor aligned to them as they come out, in epoch
 /// order. Memory grows with the GNSS epochs kept for the outputs (a compact record of the solved
-/// ones where StreamOptions::epochs takes the epochs themselves), and with the sensor's samples,
-/// which the latency and misalignment diagnostics re-align at other latencies (32 bytes
-/// each, calibration::SensorAngles), never with the size of the position files.
+/// ones where StreamOptions::epochs takes the epochs themselves), never with the size of the
+/// files or the sensor's rate: the sensor's samples, which the latency and misalignment
+/// diagnostics re-align at other latencies, wait in a temporary file (StreamOptions::spill_samples,
+/// calibration::SampleStore).
 ///
 /// The results are exactly those of run_trial and run_attitude (same epochs, numbers and
 /// accounting; the output order never depends on the threads), except that the position logs
@@ -48,6 +49,12 @@ struct StreamOptions {
   /// whole-file reading (above), the epochs handed on so far are not the run's: its result then
   /// keeps its epochs, epochs_handed_on empty.
   std::function<void(const attitude::EpochAttitude&)> epochs;
+  /// Whether the sensor's samples wait for the diagnostics in an unnamed temporary file in the
+  /// system's temporary folder (std::filesystem::temp_directory_path: TMPDIR, else /tmp;
+  /// calibration::SampleStore), so that memory does not grow with the sensor's rate; otherwise
+  /// in memory, 32 bytes each. A folder that cannot take the file ends the run with an InputError
+  /// naming it.
+  bool spill_samples = true;
 };
 
 /// run_trial, streamed. Throws what run_trial throws.
