@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -18,6 +19,7 @@ constexpr std::size_t kMinEpochs = 10;
 constexpr int kMaxIterations = 20;
 constexpr double kTolerance = 1e-10;
 constexpr std::size_t kChunk = 4096;  // epochs per partial sum: the sums do not depend on the threads
+constexpr std::size_t kUBlock = 65536;  // epochs whose HAC neighbour sums u_i are held at once (1.5 MiB)
 
 Eigen::Matrix3d so3_exp(const Eigen::Vector3d& delta) {
   const double angle = delta.norm();
@@ -190,27 +192,58 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   }
   weigh(linearise());
   std::vector<Sums>().swap(part);
-  // The scores g_k = J_k^T W r_k at the final r_hat and weights.
-  std::vector<Eigen::Vector3d> score(n, Eigen::Vector3d::Zero());
+  // Explained spread over the same epochs: the means, then the spreads about them (here, before
+  // the scores, so that the residuals and epochs are released before the sandwich).
+  for (int a = 0; a < 3; ++a) {
+    const auto before = [&](std::size_t k) {
+      const attitude::MarineAttitude& gk = gnss[epochs[k].k];
+      const attitude::MarineAttitude sk = sensor_angles(epochs[k]);
+      return a == 0 ? wrap_pi(sk.heading_rad - gk.heading_rad) : a == 1 ? sk.pitch_rad - gk.pitch_rad : sk.roll_rad - gk.roll_rad;
+    };
+    double mb = 0.0, ma = 0.0;
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (std::isnan(r[k][a])) continue;
+      mb += before(k);
+      ma += r[k][a];
+      ++count;
+    }
+    if (count == 0) continue;
+    mb /= static_cast<double>(count);
+    ma /= static_cast<double>(count);
+    double vb = 0.0, va = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (std::isnan(r[k][a])) continue;
+      const double db = before(k) - mb, da = r[k][a] - ma;
+      vb += db * db;
+      va += da * da;
+    }
+    est.std_before_rad[a] = std::sqrt(vb / static_cast<double>(count));
+    est.std_after_rad[a] = std::sqrt(va / static_cast<double>(count));
+  }
+  // The scores g_k = J_k^T W r_k at the final r_hat and weights, one vector per component (the
+  // form the truncation lags read).
+  std::vector<double> score_c[3] = {std::vector<double>(n), std::vector<double>(n), std::vector<double>(n)};
+  const auto score = [&score_c](std::size_t k) { return Eigen::Vector3d(score_c[0][k], score_c[1][k], score_c[2][k]); };
   detail::parallel_ranges(n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       const Eigen::Matrix3d j = angle_jacobian(r_hat * epochs[k].r_g());
+      Eigen::Vector3d g = Eigen::Vector3d::Zero();
       for (int a = 0; a < 3; ++a) {
         if (std::isnan(r[k][a]) || weight[a] == 0.0) continue;
-        score[k] += weight[a] * j.row(a).transpose() * r[k][a];
+        g += weight[a] * j.row(a).transpose() * r[k][a];
       }
+      for (int c = 0; c < 3; ++c) score_c[c][k] = g[c];
     }
   });
+  std::vector<Eigen::Vector3d>().swap(r);
+  std::vector<Epoch>().swap(epochs);
 
   // 3. HAC sandwich.
   // The three components' truncation lags, one thread each where there are threads.
   std::size_t lags[3] = {};
   detail::parallel_ranges(3, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t c = begin; c < end; ++c) {
-      std::vector<double> comp(n);
-      for (std::size_t k = 0; k < n; ++k) comp[k] = score[k][static_cast<Eigen::Index>(c)];
-      lags[c] = effective_sample_size(comp, index).truncation_lag;
-    }
+    for (std::size_t c = begin; c < end; ++c) lags[c] = effective_sample_size(score_c[c], index).truncation_lag;
   }, 1);
   const std::size_t bandwidth = std::max({lags[0], lags[1], lags[2]});
   // S = sum_i g_i g_i^T + sum_{0 < lag <= L} w_lag (G_lag + G_lag^T), G_lag = sum_i g_i g_{i+lag}^T,
@@ -220,25 +253,31 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   for (std::size_t lag = 1; lag <= bandwidth; ++lag) {
     bartlett[lag] = 1.0 - static_cast<double>(lag) / static_cast<double>(bandwidth + 1);
   }
-  // The u_i on both cores (each its own), then summed in order.
-  std::vector<Eigen::Vector3d> u(n, Eigen::Vector3d::Zero());
-  detail::parallel_ranges(n, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
-      for (std::size_t j = i + 1; j < n && index[j] - index[i] <= static_cast<std::int64_t>(bandwidth); ++j) {
-        weighted += bartlett[static_cast<std::size_t>(index[j] - index[i])] * score[j];
-      }
-      u[i] = weighted;
-    }
-  });
+  // The u_i of a block of epochs on both cores (each its own), then summed in order: a block's
+  // u_i at a time, not every epoch's.
+  std::vector<Eigen::Vector3d> u(std::min(n, kUBlock));
   Eigen::Matrix3d s = Eigen::Matrix3d::Zero(), cross = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < n; ++i) {
-    s += score[i] * score[i].transpose();
-    cross += score[i] * u[i].transpose();
+  for (std::size_t first = 0; first < n; first += kUBlock) {
+    const std::size_t block = std::min(kUBlock, n - first);
+    detail::parallel_ranges(block, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t b = begin; b < end; ++b) {
+        const std::size_t i = first + b;
+        Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+        for (std::size_t j = i + 1; j < n && index[j] - index[i] <= static_cast<std::int64_t>(bandwidth); ++j) {
+          weighted += bartlett[static_cast<std::size_t>(index[j] - index[i])] * score(j);
+        }
+        u[b] = weighted;
+      }
+    });
+    for (std::size_t b = 0; b < block; ++b) {
+      const Eigen::Vector3d g = score(first + b);
+      s += g * g.transpose();
+      cross += g * u[b].transpose();
+    }
   }
   std::vector<Eigen::Vector3d>().swap(u);
   s += cross + cross.transpose();
-  std::vector<Eigen::Vector3d>().swap(score);
+  for (std::vector<double>& c : score_c) std::vector<double>().swap(c);
   const Eigen::Matrix3d h_inv = h.inverse();
   const Eigen::Matrix3d cov_delta = h_inv * s * h_inv;
   // The mounting angles' own Jacobian: wrapping heading to (-pi, pi] does not change its derivative.
@@ -251,33 +290,6 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   est.covariance_rad2 = g_angles * cov_delta * g_angles.transpose();
   est.sd_rad = est.covariance_rad2.diagonal().cwiseSqrt();
 
-  // Explained spread over the same epochs.
-  for (int a = 0; a < 3; ++a) {
-    double mb = 0.0, ma = 0.0;
-    std::size_t count = 0;
-    std::vector<double> before, after;
-    for (std::size_t k = 0; k < n; ++k) {
-      if (std::isnan(r[k][a])) continue;
-      const attitude::MarineAttitude& gk = gnss[epochs[k].k];
-      const attitude::MarineAttitude sk = sensor_angles(epochs[k]);
-      const double d = a == 0 ? wrap_pi(sk.heading_rad - gk.heading_rad) : a == 1 ? sk.pitch_rad - gk.pitch_rad : sk.roll_rad - gk.roll_rad;
-      before.push_back(d);
-      after.push_back(r[k][a]);
-      mb += d;
-      ma += r[k][a];
-      ++count;
-    }
-    if (count == 0) continue;
-    mb /= static_cast<double>(count);
-    ma /= static_cast<double>(count);
-    double vb = 0.0, va = 0.0;
-    for (std::size_t i = 0; i < count; ++i) {
-      vb += (before[i] - mb) * (before[i] - mb);
-      va += (after[i] - ma) * (after[i] - ma);
-    }
-    est.std_before_rad[a] = std::sqrt(vb / static_cast<double>(count));
-    est.std_after_rad[a] = std::sqrt(va / static_cast<double>(count));
-  }
   return est;
 }
 

@@ -52,76 +52,108 @@ void append(DisplaySeries& out, double x, std::span<const double> values) {
   for (std::size_t s = 0; s < values.size(); ++s) out.y[s].push_back(values[s]);
 }
 
+// The fill of series already whole.
+ColumnFill whole(const std::vector<std::vector<double>>& y) {
+  return [&y](std::size_t s, std::span<double> column) {
+    assert(y[s].size() == column.size());
+    std::copy(y[s].begin(), y[s].end(), column.begin());
+  };
+}
+
 }  // namespace
 
-DisplaySeries reduce_for_display(std::span<const double> x, const std::vector<std::vector<double>>& y,
+DisplaySeries reduce_for_display(std::span<const double> x, std::size_t series, const ColumnFill& fill,
                                  std::size_t buckets) {
   assert(buckets >= 1);
-  for ([[maybe_unused]] const std::vector<double>& s : y) assert(s.size() == x.size());
+  const std::vector<Group> groups = bucket_groups(x, buckets);
+  // Per series, the values each group is drawn with: its minimum and maximum in the order they
+  // occurred (a group of one epoch: its value, twice).
+  std::vector<std::vector<double>> first(series, std::vector<double>(groups.size())), second = first;
+  std::vector<double> y(x.size());
+  for (std::size_t s = 0; s < series; ++s) {
+    fill(s, y);
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+      const Group& g = groups[k];
+      std::size_t lo = g.last + 1, hi = g.last + 1;  // indices of the minimum and maximum
+      for (std::size_t i = g.first; i <= g.last; ++i) {
+        const double v = y[i];
+        if (std::isnan(v)) continue;
+        if (lo > g.last || v < y[lo]) lo = i;
+        if (hi > g.last || v > y[hi]) hi = i;
+      }
+      if (g.first == g.last) {
+        first[s][k] = second[s][k] = y[g.first];
+      } else if (lo > g.last) {
+        first[s][k] = second[s][k] = kNaN;
+      } else {
+        first[s][k] = y[std::min(lo, hi)];
+        second[s][k] = y[std::max(lo, hi)];
+      }
+    }
+  }
+
   DisplaySeries out;
   out.epochs = x.size();
   out.reduced = x.size() > buckets;
-  out.y.resize(y.size());
+  out.y.resize(series);
   const double gap = 2.5 * median_step(x);
-  const std::vector<double> breaks(y.size(), kNaN);
-  std::vector<double> first(y.size()), second(y.size());
-  std::size_t previous_last = 0;
-  bool any = false;
-  for (const Group& g : bucket_groups(x, buckets)) {
-    if (any && x[g.first] - x[previous_last] > gap) append(out, 0.5 * (x[g.first] + x[previous_last]), breaks);
-    any = true;
-    previous_last = g.last;
-    if (g.first == g.last) {
-      for (std::size_t s = 0; s < y.size(); ++s) first[s] = y[s][g.first];
-      append(out, x[g.first], first);
-      continue;
-    }
-    for (std::size_t s = 0; s < y.size(); ++s) {
-      std::size_t lo = g.last + 1, hi = g.last + 1;  // indices of the minimum and maximum
-      for (std::size_t i = g.first; i <= g.last; ++i) {
-        const double v = y[s][i];
-        if (std::isnan(v)) continue;
-        if (lo > g.last || v < y[s][lo]) lo = i;
-        if (hi > g.last || v > y[s][hi]) hi = i;
+  const std::vector<double> breaks(series, kNaN);
+  std::vector<double> values(series);
+  const auto point = [&](double at, const std::vector<std::vector<double>>& v, std::size_t k) {
+    for (std::size_t s = 0; s < series; ++s) values[s] = v[s][k];
+    append(out, at, values);
+  };
+  for (std::size_t k = 0; k < groups.size(); ++k) {
+    const Group& g = groups[k];
+    if (k > 0 && x[g.first] - x[groups[k - 1].last] > gap) append(out, 0.5 * (x[g.first] + x[groups[k - 1].last]), breaks);
+    point(x[g.first], first, k);
+    if (g.first != g.last) point(x[g.last], second, k);
+  }
+  return out;
+}
+
+DisplaySeries reduce_for_display(std::span<const double> x, const std::vector<std::vector<double>>& y,
+                                 std::size_t buckets) {
+  return reduce_for_display(x, y.size(), whole(y), buckets);
+}
+
+DisplaySeries mean_per_bucket(std::span<const double> x, std::size_t series, const ColumnFill& fill,
+                              std::size_t buckets) {
+  assert(buckets >= 1);
+  const std::vector<Group> groups = bucket_groups(x, buckets);
+  std::vector<std::vector<double>> means(series, std::vector<double>(groups.size()));
+  std::vector<double> y(x.size());
+  for (std::size_t s = 0; s < series; ++s) {
+    fill(s, y);
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+      double sum = 0.0;
+      std::size_t n = 0;
+      for (std::size_t i = groups[k].first; i <= groups[k].last; ++i) {
+        if (!std::isnan(y[i])) {
+          sum += y[i];
+          ++n;
+        }
       }
-      if (lo > g.last) {
-        first[s] = second[s] = kNaN;
-      } else {
-        first[s] = y[s][std::min(lo, hi)];
-        second[s] = y[s][std::max(lo, hi)];
-      }
+      means[s][k] = n > 0 ? sum / static_cast<double>(n) : kNaN;
     }
-    append(out, x[g.first], first);
-    append(out, x[g.last], second);
+  }
+  DisplaySeries out;
+  out.epochs = x.size();
+  out.reduced = x.size() > buckets;
+  out.y.resize(series);
+  std::vector<double> values(series);
+  for (std::size_t k = 0; k < groups.size(); ++k) {
+    double sx = 0.0;
+    for (std::size_t i = groups[k].first; i <= groups[k].last; ++i) sx += x[i];
+    for (std::size_t s = 0; s < series; ++s) values[s] = means[s][k];
+    append(out, sx / static_cast<double>(groups[k].last - groups[k].first + 1), values);
   }
   return out;
 }
 
 DisplaySeries mean_per_bucket(std::span<const double> x, const std::vector<std::vector<double>>& y,
                               std::size_t buckets) {
-  assert(buckets >= 1);
-  DisplaySeries out;
-  out.epochs = x.size();
-  out.reduced = x.size() > buckets;
-  out.y.resize(y.size());
-  std::vector<double> means(y.size());
-  for (const Group& g : bucket_groups(x, buckets)) {
-    double sx = 0.0;
-    for (std::size_t i = g.first; i <= g.last; ++i) sx += x[i];
-    for (std::size_t s = 0; s < y.size(); ++s) {
-      double sum = 0.0;
-      std::size_t n = 0;
-      for (std::size_t i = g.first; i <= g.last; ++i) {
-        if (!std::isnan(y[s][i])) {
-          sum += y[s][i];
-          ++n;
-        }
-      }
-      means[s] = n > 0 ? sum / static_cast<double>(n) : kNaN;
-    }
-    append(out, sx / static_cast<double>(g.last - g.first + 1), means);
-  }
-  return out;
+  return mean_per_bucket(x, y.size(), whole(y), buckets);
 }
 
 }  // namespace attcal::report

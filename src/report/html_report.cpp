@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iterator>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,55 +33,70 @@ using html::value;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// The page's series are reduced one at a time (display_series.hpp), each formed from the
+// compared epochs as it is wanted: a day's epochs are never held as a dozen whole columns.
 nlohmann::json page_data(const HtmlReportInput& in) {
-  const std::size_t n = in.differences.size();
+  const std::span<const calibration::EpochDifference> d = in.differences;
+  const std::size_t n = d.size();
   std::vector<double> x(n);
-  std::vector<std::vector<double>> att(6, std::vector<double>(n)), diff(6, std::vector<double>(n, kNaN)),
-      track(3, std::vector<double>(n));
-  const std::vector<double> heading = unwrapped_heading_deg(in.differences);
-  // The GNSS standard deviations of each compared epoch: both sequences are in time order.
-  std::size_t g = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const calibration::EpochDifference& d = in.differences[i];
-    x[i] = clock_s(d.time);
-    att[0][i] = heading[i];
-    att[1][i] = heading[i] + rad_to_deg(d.heading_rad);
-    att[2][i] = rad_to_deg(d.gnss.pitch_rad);
-    att[3][i] = rad_to_deg(d.sensor.pitch_rad);
-    att[4][i] = rad_to_deg(d.gnss.roll_rad);
-    att[5][i] = rad_to_deg(d.sensor.roll_rad);
-    diff[0][i] = rad_to_arcsec(d.heading_rad);
-    diff[1][i] = rad_to_arcsec(d.pitch_rad);
-    diff[2][i] = rad_to_arcsec(d.roll_rad);
-    while (g < in.solved.size() && in.solved.time[g].ns() < d.time.ns()) ++g;
-    if (g < in.solved.size() && in.solved.time[g] == d.time) {
-      for (int a = 0; a < 3; ++a) diff[3 + a][i] = rad_to_arcsec(in.solved_sd_rad[g][a]);
+  for (std::size_t i = 0; i < n; ++i) x[i] = clock_s(d[i].time);
+  const std::vector<double> heading = unwrapped_heading_deg(d);
+  const auto attitude = [&](std::size_t s, std::span<double> column) {
+    for (std::size_t i = 0; i < n; ++i) {
+      switch (s) {
+        case 0: column[i] = heading[i]; break;
+        case 1: column[i] = heading[i] + rad_to_deg(d[i].heading_rad); break;
+        case 2: column[i] = rad_to_deg(d[i].gnss.pitch_rad); break;
+        case 3: column[i] = rad_to_deg(d[i].sensor.pitch_rad); break;
+        case 4: column[i] = rad_to_deg(d[i].gnss.roll_rad); break;
+        default: column[i] = rad_to_deg(d[i].sensor.roll_rad); break;
+      }
     }
-    track[0][i] = in.track[i].lat_deg;
-    track[1][i] = in.track[i].lon_deg;
-    track[2][i] = diff[0][i];
-  }
-  std::vector<double> px;
-  std::vector<std::vector<double>> precision(3);
-  for (std::size_t k = 0; k < in.solved.size(); ++k) {
-    px.push_back(clock_s(in.solved.time[k]));
-    for (int a = 0; a < 3; ++a) precision[a].push_back(rad_to_arcsec(in.solved_sd_rad[k][a]));
-  }
+  };
+  // Differences (0-2), then the GNSS standard deviations of each compared epoch (3-5, NaN where
+  // not solved): both sequences are in time order.
+  const auto difference = [&](std::size_t s, std::span<double> column) {
+    if (s < 3) {
+      for (std::size_t i = 0; i < n; ++i) {
+        column[i] = rad_to_arcsec(s == 0 ? d[i].heading_rad : s == 1 ? d[i].pitch_rad : d[i].roll_rad);
+      }
+      return;
+    }
+    std::size_t g = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      while (g < in.solved.size() && in.solved.time[g].ns() < d[i].time.ns()) ++g;
+      column[i] = g < in.solved.size() && in.solved.time[g] == d[i].time
+                      ? rad_to_arcsec(in.solved_sd_rad[g][static_cast<int>(s - 3)])
+                      : kNaN;
+    }
+  };
+  const auto track = [&](std::size_t s, std::span<double> column) {
+    for (std::size_t i = 0; i < n; ++i) {
+      column[i] = s == 0 ? in.track[i].lat_deg : s == 1 ? in.track[i].lon_deg : rad_to_arcsec(d[i].heading_rad);
+    }
+  };
+  std::vector<double> px(in.solved.size());
+  for (std::size_t k = 0; k < px.size(); ++k) px[k] = clock_s(in.solved.time[k]);
+  const auto precision = [&](std::size_t s, std::span<double> column) {
+    for (std::size_t k = 0; k < px.size(); ++k) column[k] = rad_to_arcsec(in.solved_sd_rad[k][static_cast<int>(s)]);
+  };
 
   nlohmann::json j;
   j["summary"] = in.summary;
   j["display_buckets"] = kDisplayBuckets;
-  j["attitude"] = series_json(reduce_for_display(x, att), {{"gnss_heading", 1e-7}, {"sensor_heading", 1e-7},
-                                                           {"gnss_pitch", 1e-7}, {"sensor_pitch", 1e-7},
-                                                           {"gnss_roll", 1e-7}, {"sensor_roll", 1e-7}});
-  j["differences"] = series_json(reduce_for_display(x, diff), {{"heading", 1e-3}, {"pitch", 1e-3}, {"roll", 1e-3},
-                                                               {"sigma_heading", 1e-3}, {"sigma_pitch", 1e-3},
-                                                               {"sigma_roll", 1e-3}});
-  j["precision"] = series_json(reduce_for_display(px, precision), {{"heading", 1e-3}, {"pitch", 1e-3}, {"roll", 1e-3}});
-  j["track"] = series_json(mean_per_bucket(x, track), {{"lat", 1e-9}, {"lon", 1e-9}, {"heading_difference", 1e-3}});
+  j["attitude"] = series_json(reduce_for_display(x, 6, attitude), {{"gnss_heading", 1e-7}, {"sensor_heading", 1e-7},
+                                                                   {"gnss_pitch", 1e-7}, {"sensor_pitch", 1e-7},
+                                                                   {"gnss_roll", 1e-7}, {"sensor_roll", 1e-7}});
+  j["differences"] = series_json(reduce_for_display(x, 6, difference),
+                                 {{"heading", 1e-3}, {"pitch", 1e-3}, {"roll", 1e-3}, {"sigma_heading", 1e-3},
+                                  {"sigma_pitch", 1e-3}, {"sigma_roll", 1e-3}});
+  j["precision"] = series_json(reduce_for_display(px, 3, precision), {{"heading", 1e-3}, {"pitch", 1e-3}, {"roll", 1e-3}});
+  j["track"] = series_json(mean_per_bucket(x, 3, track), {{"lat", 1e-9}, {"lon", 1e-9}, {"heading_difference", 1e-3}});
   const char* angles[3] = {"heading", "pitch", "roll"};
-  for (int a = 0; a < 3; ++a) {
-    const Histogram h = histogram(diff[a]);
+  std::vector<double> column(n);
+  for (std::size_t a = 0; a < 3; ++a) {
+    difference(a, column);
+    const Histogram h = histogram(column);
     j["histograms"][angles[a]] = {{"edges", rounded_array(h.edges, 1e-6)}, {"counts", h.counts}};
   }
   return j;

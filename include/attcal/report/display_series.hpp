@@ -19,6 +19,7 @@
 /// across the gap instead of bridging it.
 
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -35,14 +36,24 @@ struct DisplaySeries {
   bool reduced = false;                ///< true when min/max buckets replaced the epochs
 };
 
-/// Reduces series sampled at x (increasing; every series as long as x; NaN: no value) as
-/// described above, to at most 2 * buckets points plus gap breaks. buckets >= 1.
+/// Series given one at a time, so that only one of them is ever whole in memory: fills `column`
+/// (as long as x) with the values of series s (NaN: no value).
+using ColumnFill = std::function<void(std::size_t s, std::span<double> column)>;
+
+/// Reduces `series` series sampled at x (increasing; NaN: no value) as described above, to at
+/// most 2 * buckets points plus gap breaks. buckets >= 1.
+DisplaySeries reduce_for_display(std::span<const double> x, std::size_t series, const ColumnFill& fill,
+                                 std::size_t buckets = kDisplayBuckets);
+/// The same for series already whole (every one as long as x).
 DisplaySeries reduce_for_display(std::span<const double> x, const std::vector<std::vector<double>>& y,
                                  std::size_t buckets = kDisplayBuckets);
 
 /// For scatter plots (the track): with more epochs than `buckets`, each interval that holds
 /// epochs becomes one point, at the mean x, carrying per series the mean of its values (NaN
 /// skipped; NaN when none); with `buckets` or fewer every epoch is kept. No gap breaks.
+DisplaySeries mean_per_bucket(std::span<const double> x, std::size_t series, const ColumnFill& fill,
+                              std::size_t buckets = kDisplayBuckets);
+/// The same for series already whole (every one as long as x).
 DisplaySeries mean_per_bucket(std::span<const double> x, const std::vector<std::vector<double>>& y,
                               std::size_t buckets = kDisplayBuckets);
 
