@@ -38,31 +38,33 @@ ComparisonAccumulator::ComparisonAccumulator(const NominalAccuracy& nominal) : n
   }
 }
 
-void ComparisonAccumulator::add(const Time& time, const attitude::MarineAttitude& gnss, const AttitudeSigma& sigma,
+EpochDifference epoch_difference(const Time& time, const attitude::MarineAttitude& gnss, const AlignedSample& sensor) {
+  EpochDifference e;
+  e.time = time;
+  e.gnss = gnss;
+  e.sensor = sensor;
+  e.heading_rad = wrap_pi(sensor.heading_rad - gnss.heading_rad);
+  e.pitch_rad = sensor.pitch_rad - gnss.pitch_rad;
+  e.roll_rad = sensor.roll_rad - gnss.roll_rad;
+  return e;
+}
+
+void ComparisonAccumulator::add(const attitude::MarineAttitude& gnss, const AttitudeSigma& sigma,
                                 const std::optional<AlignedSample>& sensor) {
   add_if_present(sigma_heading_, sigma.heading_rad);
   add_if_present(sigma_pitch_, sigma.pitch_rad);
   add_if_present(sigma_roll_, sigma.roll_rad);
   if (!sensor) return;
-
-  EpochDifference e;
-  e.time = time;
-  e.gnss = gnss;
-  e.sensor = *sensor;
-  // NaN in either attitude carries through to that difference.
-  e.heading_rad = wrap_pi(sensor->heading_rad - gnss.heading_rad);
-  e.pitch_rad = sensor->pitch_rad - gnss.pitch_rad;
-  e.roll_rad = sensor->roll_rad - gnss.roll_rad;
+  const EpochDifference e = epoch_difference({}, gnss, *sensor);
   add_if_present(d_heading_, e.heading_rad);
   add_if_present(d_pitch_, e.pitch_rad);
   add_if_present(d_roll_, e.roll_rad);
-  differences_.push_back(e);
 }
 
 void ComparisonAccumulator::add(const attitude::EpochAttitude& epoch, const std::optional<AlignedSample>& sensor) {
   assert(epoch.solved && "only solved epochs have an attitude to compare");
   const Eigen::Vector3d sd = epoch.sd_rad();
-  add(epoch.time, epoch.attitude, {sd[0], sd[1], sd[2]}, sensor);
+  add(epoch.attitude, {sd[0], sd[1], sd[2]}, sensor);
 }
 
 Comparison ComparisonAccumulator::result() const {

@@ -16,7 +16,7 @@ constexpr double kKnotMps = 1852.0 / 3600.0;  // metres per second in one knot (
 
 /// Bins one variable: value[i] for difference i (nullopt where unknown).
 BinnedVariable bin_variable(std::string name, std::string unit, double width, bool circular,
-                            std::span<const std::optional<double>> value, std::span<const EpochDifference> d,
+                            std::span<const std::optional<double>> value, const Differences& d,
                             std::span<const std::int64_t> grid) {
   BinnedVariable out;
   out.name = std::move(name);
@@ -90,7 +90,7 @@ BinAngleStatistics bin_statistics(std::span<const double> values, std::span<cons
   return s;
 }
 
-ErrorBins bin_errors(std::span<const EpochDifference> differences, const GnssSeries& series,
+ErrorBins bin_errors(const Differences& differences, const GnssSeries& series,
                      std::span<const std::optional<double>> speed_mps, const ErrorBinOptions& o,
                      std::string speed_source) {
   for (double w : {o.heading_width_deg, o.turn_rate_width_deg_s, o.speed_width_kn, o.roll_width_deg, o.pitch_width_deg}) {

@@ -51,7 +51,7 @@ void add_comparison_json(const calibration::Comparison& c, nlohmann::json& summa
   summary["nominal_pass"] = {{"heading", c.heading.pass}, {"pitch", c.pitch.pass}, {"roll", c.roll.pass}};
 }
 
-void write_comparison_csv(std::span<const calibration::EpochDifference> differences, const TextSink& write,
+void write_comparison_csv(const calibration::Differences& differences, const TextSink& write,
                           std::string_view against) {
   fmt::memory_buffer out;
   out.reserve(kTextPieceBytes + 1024);
@@ -78,7 +78,7 @@ void write_comparison_csv(std::span<const calibration::EpochDifference> differen
   detail::hand_on(out, write, true);
 }
 
-std::string comparison_csv(std::span<const calibration::EpochDifference> differences, std::string_view against) {
+std::string comparison_csv(const calibration::Differences& differences, std::string_view against) {
   return detail::collect([&](const TextSink& write) { write_comparison_csv(differences, write, against); });
 }
 

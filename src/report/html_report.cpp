@@ -36,7 +36,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // The page's series are reduced one at a time (display_series.hpp), each formed from the
 // compared epochs as it is wanted: a day's epochs are never held as a dozen whole columns.
 nlohmann::json page_data(const HtmlReportInput& in) {
-  const std::span<const calibration::EpochDifference> d = in.differences;
+  const calibration::Differences& d = in.differences;
   const std::size_t n = d.size();
   std::vector<double> x(n);
   for (std::size_t i = 0; i < n; ++i) x[i] = clock_s(d[i].time);

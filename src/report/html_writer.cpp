@@ -70,7 +70,7 @@ std::string embeddable(const nlohmann::json& j) {
   return out;
 }
 
-std::vector<double> unwrapped_heading_deg(std::span<const calibration::EpochDifference> differences) {
+std::vector<double> unwrapped_heading_deg(const calibration::Differences& differences) {
   std::vector<double> h;
   h.reserve(differences.size());
   double last = kNaN;

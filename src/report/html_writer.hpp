@@ -80,7 +80,7 @@ std::string embeddable(const nlohmann::json& j);
 /// The differences' reference heading (EpochDifference::gnss) made continuous (no jump at north),
 /// degrees: the first value in [0, 360), each next one the previous plus the wrapped change; NaN
 /// where absent, the next one continuing from the last present. The page labels it modulo 360.
-std::vector<double> unwrapped_heading_deg(std::span<const calibration::EpochDifference> differences);
+std::vector<double> unwrapped_heading_deg(const calibration::Differences& differences);
 
 /// The three angles in the paper's table order (pitch, roll, heading).
 inline constexpr std::string_view kTableOrder[3] = {"pitch", "roll", "heading"};

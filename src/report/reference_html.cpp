@@ -388,7 +388,7 @@ std::string accounting_section(const nlohmann::json& s, const std::string& dir) 
   return fmt::to_string(out);
 }
 
-std::string time_span_text(std::span<const calibration::EpochDifference> d) {
+std::string time_span_text(const calibration::Differences& d) {
   if (d.empty()) return "no compared epoch";
   const std::string first = format_iso(d.front().time, 0), last = format_iso(d.back().time, 0);
   return fmt::format("{} {} &ndash; {}{} GPST", first.substr(0, 10), first.substr(11),

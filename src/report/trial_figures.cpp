@@ -44,7 +44,7 @@ Figure chart(const Kind& kind, std::string y_label, std::span<const double> x, c
 
 }  // namespace
 
-std::vector<Figure> trial_figures(std::span<const calibration::EpochDifference> differences) {
+std::vector<Figure> trial_figures(const calibration::Differences& differences) {
   if (differences.empty()) return {};
   const Time t0 = differences.front().time;
   std::vector<double> x;
@@ -74,7 +74,7 @@ std::vector<Figure> trial_figures(std::span<const calibration::EpochDifference> 
                 x_label)};
 }
 
-std::string figures_markdown(std::span<const calibration::EpochDifference> differences, const std::string& dir) {
+std::string figures_markdown(const calibration::Differences& differences, const std::string& dir) {
   if (differences.empty()) return {};
   std::string md = "## Figures\n\n";
   for (const Kind& k : kFigures) md += std::string("![") + k.title + "](" + dir + "/" + k.file + ")\n\n";

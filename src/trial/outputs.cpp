@@ -127,7 +127,7 @@ std::string trial_report_markdown(const TrialRun& run, const io::Survey& survey)
   md += report::diagnostics_markdown(run.diagnostics);
   md += report::error_bins_markdown(run.bins);
   md += report::soundings_markdown(run.soundings);
-  md += report::figures_markdown(run.differences, kFiguresDir);
+  md += report::figures_markdown(run.differences(), kFiguresDir);
   if (run.attitude.baselines) md += baselines_markdown(*run.attitude.baselines, baseline_output_info(survey));
   std::vector<report::InputAccount> inputs = position_accounts(run.attitude);
   inputs.push_back(run.sensor_lines);
@@ -141,21 +141,19 @@ namespace {
 // epoch takes antenna 1's record time, epoch_assembly.hpp), from the records, or in a streamed
 // run (trial_stream.hpp), whose logs keep no records, from what it kept of them.
 std::vector<report::TrackPoint> antenna1_track(const TrialRun& run) {
-  std::vector<report::TrackPoint> points(run.differences.size());
+  std::vector<report::TrackPoint> points(run.compared.size());
   if (const std::optional<StreamedPositions>& kept = run.attitude.streamed) {
-    // The compared epochs are some of the solved ones, in the same order.
-    const std::vector<Time>& solved = run.solved.series.time;
-    std::size_t e = 0;
-    for (std::size_t i = 0; i < run.differences.size(); ++i) {
-      while (e < solved.size() && solved[e] != run.differences[i].time) ++e;
-      if (e == solved.size()) break;
-      points[i] = {kept->antenna1_lat_lon_deg[e][0], kept->antenna1_lat_lon_deg[e][1]};
+    // Kept per solved epoch, which the compared epochs index.
+    for (std::size_t i = 0; i < run.compared.size(); ++i) {
+      const auto& p = kept->antenna1_lat_lon_deg[run.compared[i].epoch];
+      points[i] = {p[0], p[1]};
     }
     return points;
   }
   if (run.attitude.positions.empty()) return points;
+  const calibration::Differences differences = run.differences();
   std::unordered_map<std::int64_t, std::size_t> compared;
-  for (std::size_t i = 0; i < run.differences.size(); ++i) compared.emplace(run.differences[i].time.ns(), i);
+  for (std::size_t i = 0; i < differences.size(); ++i) compared.emplace(differences.time(i).ns(), i);
   std::vector<bool> found(points.size(), false);
   for (const io::PositionRecord& r : run.attitude.positions.front().records) {
     const auto it = compared.find(r.time.ns());
@@ -209,14 +207,14 @@ std::string trial_report_html(const TrialRun& run, const io::Survey& survey, con
   spans.push_back(run.sensor_samples ? kept_span("sensor samples", run.sensor.source, *run.sensor_samples)
                                      : data_span("sensor samples", run.sensor.source, run.sensor.samples,
                                                  [](const auto& a) { return a.time; }));
-  spans.push_back(data_span("compared epochs", "", run.differences, [](const auto& d) { return d.time; }));
+  spans.push_back(data_span("compared epochs", "", run.differences(), [](const auto& d) { return d.time; }));
   return report::report_html({.survey = survey,
                               .summary = summary,
                               .comparison = run.comparison,
                               .epochs = spans.front(),
                               .solved = run.solved.series,
                               .solved_sd_rad = run.solved.sd_rad,
-                              .differences = run.differences,
+                              .differences = run.differences(),
                               .track = track,
                               .spans = spans},
                              assets);
@@ -243,14 +241,14 @@ void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const st
   std::future<void> second = std::async(std::launch::async, [&] {
     write_output_file(dir, "report.html", trial_report_html(run, survey, assets));
     const std::string figures = (std::filesystem::path(dir) / kFiguresDir).string();
-    for (const report::Figure& f : report::trial_figures(run.differences)) write_output_file(figures, f.file, f.svg);
+    for (const report::Figure& f : report::trial_figures(run.differences())) write_output_file(figures, f.file, f.svg);
   });
   if (!run.attitude.epochs_handed_on) {
     write_output_file(dir, "attitude.csv",
                       [&](const report::TextSink& write) { report::write_attitude_csv(run.attitude.epochs, write); });
   }
   write_output_file(dir, "comparison.csv",
-                    [&](const report::TextSink& write) { report::write_comparison_csv(run.differences, write); });
+                    [&](const report::TextSink& write) { report::write_comparison_csv(run.differences(), write); });
   write_output_file(dir, "report.md", trial_report_markdown(run, survey));
   if (run.attitude.baselines) write_baseline_files(*run.attitude.baselines, baseline_output_info(survey), dir);
   second.get();

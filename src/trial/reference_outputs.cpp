@@ -111,11 +111,11 @@ std::string reference_report_html(const ReferenceRun& run, const io::Survey& sur
   const std::vector<report::DataSpan> spans{
       data_span("sensor samples read", run.sensor.source, run.sensor.samples, time),
       data_span("reference samples read", run.reference.source, run.reference.samples, time),
-      data_span("compared epochs (GPST)", "", run.differences, time)};
+      data_span("compared epochs (GPST)", "", run.differences(), time)};
   return report::reference_report_html({.survey = survey,
                                         .summary = summary,
                                         .comparison = run.comparison,
-                                        .differences = run.differences,
+                                        .differences = run.differences(),
                                         .compared = compared(run.angles),
                                         .spans = spans},
                                        assets);
@@ -124,7 +124,7 @@ std::string reference_report_html(const ReferenceRun& run, const io::Survey& sur
 void write_reference_outputs(const ReferenceRun& run, const io::Survey& survey, const std::string& dir,
                              const report::ReportAssets& assets) {
   write_output_file(dir, "comparison.csv", [&](const report::TextSink& write) {
-    report::write_comparison_csv(run.differences, write, "reference");
+    report::write_comparison_csv(run.differences(), write, "reference");
   });
   write_output_file(dir, "summary.json", reference_summary(run).dump(2) + "\n");
   write_output_file(dir, "report.md", reference_report_markdown(run, survey));

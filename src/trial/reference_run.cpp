@@ -140,12 +140,14 @@ ReferenceRun compare_with_reference(io::SensorLog sensor, io::SensorLog referenc
   calibration::ComparisonAccumulator acc({arcsec_to_rad(sensor_options.nominal_heading_arcsec),
                                           arcsec_to_rad(sensor_options.nominal_pitch_arcsec),
                                           arcsec_to_rad(sensor_options.nominal_roll_arcsec)});
-  for (std::size_t k = 0; k < series.size(); ++k) acc.add(series.time[k], series.attitude[k], {}, alignment.at_epoch[k]);
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    acc.add(series.attitude[k], {}, alignment.at_epoch[k]);
+    if (alignment.at_epoch[k]) run.compared.push_back({k, *alignment.at_epoch[k]});
+  }
   run.comparison = acc.result();
-  run.differences = acc.differences();
 
   run.epochs.reference = series.size();
-  run.epochs.compared = run.differences.size();
+  run.epochs.compared = run.compared.size();
   // The alignment's examples are 1-based epoch numbers; the run gives the reference's lines.
   run.epochs.rejected.merge(alignment.epochs_unaligned, epoch_line);
 
@@ -155,6 +157,7 @@ ReferenceRun compare_with_reference(io::SensorLog sensor, io::SensorLog referenc
   run.reference_lines = input_account("reference", run.reference, reference_dropped);
 
   run.diagnostics = calibration::diagnose_sensor(series, calibration::sensor_angles(samples), align_options, nullptr);
+  run.reference_epochs = std::move(series);
   return run;
 }
 

@@ -110,19 +110,19 @@ void complete_comparison(TrialRun& run, calibration::SampleStore samples,
   calibration::ComparisonAccumulator acc({arcsec_to_rad(options.nominal_heading_arcsec),
                                           arcsec_to_rad(options.nominal_pitch_arcsec),
                                           arcsec_to_rad(options.nominal_roll_arcsec)});
-  acc.reserve(static_cast<std::size_t>(std::count_if(alignment.at_epoch.begin(), alignment.at_epoch.end(),
-                                                      [](const auto& a) { return a.has_value(); })));
+  run.compared.reserve(static_cast<std::size_t>(std::count_if(alignment.at_epoch.begin(), alignment.at_epoch.end(),
+                                                               [](const auto& a) { return a.has_value(); })));
   for (std::size_t i = 0; i < run.solved.size(); ++i) {
     const Eigen::Vector3d& sd = run.solved.sd_rad[i];
-    acc.add(series.time[i], series.attitude[i], {sd[0], sd[1], sd[2]}, alignment.at_epoch[i]);
+    acc.add(series.attitude[i], {sd[0], sd[1], sd[2]}, alignment.at_epoch[i]);
+    if (alignment.at_epoch[i]) run.compared.push_back({i, *alignment.at_epoch[i]});
   }
   run.comparison = acc.result();
-  run.differences = acc.take_differences();
   // Compared: what follows needs the alignment's tallies alone.
   std::vector<std::optional<calibration::AlignedSample>>().swap(alignment.at_epoch);
 
   run.epochs = epoch_account(run.attitude);
-  run.epochs.compared = run.differences.size();
+  run.epochs.compared = run.compared.size();
   // The alignment numbers the solved epochs; the accounting names GNSS epochs.
   run.epochs.rejected.merge(alignment.epochs_unaligned, run.solved.number);
 
@@ -136,7 +136,7 @@ void complete_comparison(TrialRun& run, calibration::SampleStore samples,
 
   // The bins and the diagnostics are independent: the bins on a second thread.
   std::future<calibration::ErrorBins> bins = std::async(std::launch::async, [&] {
-    return calibration::bin_errors(run.differences, series, speed, {},
+    return calibration::bin_errors(run.differences(), series, speed, {},
                                    speed.empty() ? std::string()
                                                  : "antenna 1 positions (" + run.attitude.positions.front().source +
                                                        "), central differences, horizontal in ENU");

@@ -426,7 +426,7 @@ Comparison compare_with_truth(const Motion& truth, const std::vector<Time>& gnss
   ComparisonAccumulator acc({deg_to_rad(0.1), deg_to_rad(0.05), deg_to_rad(0.05)});
   for (std::size_t i = 0; i < gnss.size(); ++i) {
     const double t = seconds_from_start(gnss[i]);
-    acc.add(gnss[i], {wrap_two_pi(truth.heading(t)), truth.pitch(t), truth.roll(t)}, {}, a.at_epoch[i]);
+    acc.add({wrap_two_pi(truth.heading(t)), truth.pitch(t), truth.roll(t)}, {}, a.at_epoch[i]);
   }
   return acc.result();
 }

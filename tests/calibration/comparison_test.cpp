@@ -135,12 +135,21 @@ struct SyntheticTrial {
     }
   }
 
-  ComparisonAccumulator compare(const std::vector<AttitudeSample>& samples, const NominalAccuracy& nominal) const {
+  // The comparison, and the compared epochs as a trial keeps them.
+  struct Compared {
+    ComparisonAccumulator acc;
+    std::vector<ComparedEpoch> epochs;
+  };
+  Compared compare(const std::vector<AttitudeSample>& samples, const NominalAccuracy& nominal) const {
     const Alignment a = align(epochs, samples, {});
-    ComparisonAccumulator acc(nominal);
-    for (std::size_t i = 0; i < epochs.size(); ++i) acc.add(epochs[i], gnss[i], sigma[i], a.at_epoch[i]);
-    return acc;
+    Compared out{ComparisonAccumulator(nominal), {}};
+    for (std::size_t i = 0; i < epochs.size(); ++i) {
+      out.acc.add(gnss[i], sigma[i], a.at_epoch[i]);
+      if (a.at_epoch[i]) out.epochs.push_back({i, *a.at_epoch[i]});
+    }
+    return out;
   }
+  Differences differences(const Compared& c) const { return {epochs, gnss, c.epochs}; }
 };
 
 class Synthetic : public ::testing::Test {
@@ -152,8 +161,8 @@ class Synthetic : public ::testing::Test {
 };
 
 TEST_F(Synthetic, TheBiasIsRecoveredWithinThreeStandardErrors) {
-  const ComparisonAccumulator acc = trial().compare(trial().sensor, kPapersSensor);
-  const Comparison c = acc.result();
+  const SyntheticTrial::Compared compared_epochs = trial().compare(trial().sensor, kPapersSensor);
+  const Comparison c = compared_epochs.acc.result();
   const std::size_t compared = trial().epochs.size() - trial().epochs_beyond_sensor;
   const struct {
     const char* angle;
@@ -175,7 +184,7 @@ TEST_F(Synthetic, TheBiasIsRecoveredWithinThreeStandardErrors) {
   // The heading crosses north all the time, and the differences are wrapped before the mean:
   // unwrapped, some would be near +-360 deg.
   std::size_t across_north = 0;
-  for (const EpochDifference& e : acc.differences()) {
+  for (const EpochDifference& e : trial().differences(compared_epochs)) {
     if (std::abs(e.sensor.heading_rad - e.gnss.heading_rad) > kPi) ++across_north;
     EXPECT_LT(std::abs(e.heading_rad), deg_to_rad(1.0));
   }
@@ -183,8 +192,8 @@ TEST_F(Synthetic, TheBiasIsRecoveredWithinThreeStandardErrors) {
 }
 
 TEST_F(Synthetic, RmseSquaredIsMeanSquaredPlusPopulationVariance) {
-  const ComparisonAccumulator acc = trial().compare(trial().sensor, kPapersSensor);
-  const Comparison c = acc.result();
+  const SyntheticTrial::Compared compared = trial().compare(trial().sensor, kPapersSensor);
+  const Comparison c = compared.acc.result();
   for (const AngleComparison* a : {&c.heading, &c.pitch, &c.roll}) {
     const AngleStatistics& d = a->difference;
     const double rhs = d.mean * d.mean + d.std * d.std;
@@ -192,24 +201,25 @@ TEST_F(Synthetic, RmseSquaredIsMeanSquaredPlusPopulationVariance) {
   }
   // And the RMSE is the root mean square of the per-epoch differences kept for the CSV.
   long double sum_sq_heading = 0.0L, sum_sq_roll = 0.0L;
-  for (const EpochDifference& e : acc.differences()) {
+  const Differences differences = trial().differences(compared);
+  for (const EpochDifference& e : differences) {
     sum_sq_heading += static_cast<long double>(e.heading_rad) * e.heading_rad;
     sum_sq_roll += static_cast<long double>(e.roll_rad) * e.roll_rad;
   }
-  const auto n = static_cast<long double>(acc.differences().size());
+  const auto n = static_cast<long double>(differences.size());
   EXPECT_NEAR(c.heading.difference.rmse, static_cast<double>(std::sqrt(sum_sq_heading / n)), 1e-12 * c.heading.difference.rmse);
   EXPECT_NEAR(c.roll.difference.rmse, static_cast<double>(std::sqrt(sum_sq_roll / n)), 1e-12 * c.roll.difference.rmse);
 }
 
 TEST_F(Synthetic, TheCorrectionMakesTheCorrectedSensorAgree) {
-  const Comparison before = trial().compare(trial().sensor, kPapersSensor).result();
+  const Comparison before = trial().compare(trial().sensor, kPapersSensor).acc.result();
   std::vector<AttitudeSample> corrected = trial().sensor;
   for (AttitudeSample& s : corrected) {
     s.heading_rad = wrap_two_pi(s.heading_rad + before.heading.correction_rad);
     s.pitch_rad += before.pitch.correction_rad;
     s.roll_rad += before.roll.correction_rad;
   }
-  const Comparison after = trial().compare(corrected, kPapersSensor).result();
+  const Comparison after = trial().compare(corrected, kPapersSensor).acc.result();
   for (const auto& [b, a] : {std::pair{&before.heading, &after.heading}, std::pair{&before.pitch, &after.pitch},
                              std::pair{&before.roll, &after.roll}}) {
     EXPECT_LT(std::abs(rad_to_arcsec(a->difference.mean)), 1e-6);
@@ -221,7 +231,7 @@ TEST_F(Synthetic, TheCorrectionMakesTheCorrectedSensorAgree) {
 TEST_F(Synthetic, PassIsRmseWithinTheNominalAccuracy) {
   // RMSEs here: heading 6' 04", pitch 3' 04", roll 1' 37" (seed 42).
   const Comparison c = trial().compare(trial().sensor, {arcsec_to_rad(420.0), arcsec_to_rad(180.0), arcsec_to_rad(120.0)})
-                           .result();
+                           .acc.result();
   EXPECT_TRUE(c.heading.pass);
   EXPECT_FALSE(c.pitch.pass);
   EXPECT_TRUE(c.roll.pass);
@@ -230,7 +240,7 @@ TEST_F(Synthetic, PassIsRmseWithinTheNominalAccuracy) {
 }
 
 TEST_F(Synthetic, GnssPrecisionCoversEveryEpochFed) {
-  const Comparison c = trial().compare(trial().sensor, kPapersSensor).result();
+  const Comparison c = trial().compare(trial().sensor, kPapersSensor).acc.result();
   EXPECT_EQ(c.gnss_sigma_heading.n, trial().epochs.size());
   EXPECT_GT(c.gnss_sigma_heading.n, c.heading.difference.n);
   RunningStatistics reference;
@@ -257,12 +267,12 @@ MarineAttitude gnss_at(double heading_deg, double pitch_deg, double roll_deg) {
 
 TEST(Comparison, HeadingDifferencesAreWrappedBeforeAnyStatistic) {
   ComparisonAccumulator acc(kPapersSensor);
-  acc.add(kStart, gnss_at(0.01, 0, 0), {}, sensor_at(359.99, 0, 0));
-  acc.add(kStart, gnss_at(359.99, 0, 0), {}, sensor_at(0.01, 0, 0));
-  acc.add(kStart, gnss_at(359.98, 0, 0), {}, sensor_at(0.0, 0, 0));
+  acc.add(gnss_at(0.01, 0, 0), {}, sensor_at(359.99, 0, 0));
+  acc.add(gnss_at(359.99, 0, 0), {}, sensor_at(0.01, 0, 0));
+  acc.add(gnss_at(359.98, 0, 0), {}, sensor_at(0.0, 0, 0));
   const Comparison c = acc.result();
-  EXPECT_NEAR(rad_to_deg(acc.differences()[0].heading_rad), -0.02, 1e-9);
-  EXPECT_NEAR(rad_to_deg(acc.differences()[1].heading_rad), 0.02, 1e-9);
+  EXPECT_NEAR(rad_to_deg(epoch_difference(kStart, gnss_at(0.01, 0, 0), sensor_at(359.99, 0, 0)).heading_rad), -0.02, 1e-9);
+  EXPECT_NEAR(rad_to_deg(epoch_difference(kStart, gnss_at(359.99, 0, 0), sensor_at(0.01, 0, 0)).heading_rad), 0.02, 1e-9);
   EXPECT_NEAR(rad_to_deg(c.heading.difference.mean), 0.02 / 3.0, 1e-9);
   EXPECT_NEAR(rad_to_deg(c.heading.difference.min), -0.02, 1e-9);
   EXPECT_NEAR(rad_to_deg(c.heading.difference.max), 0.02, 1e-9);
@@ -270,16 +280,17 @@ TEST(Comparison, HeadingDifferencesAreWrappedBeforeAnyStatistic) {
 
 TEST(Comparison, HalfATurnIsPlusOneEighty) {
   ComparisonAccumulator acc(kPapersSensor);
-  acc.add(kStart, gnss_at(90.0, 0, 0), {}, sensor_at(270.0, 0, 0));
-  acc.add(kStart, gnss_at(270.0, 0, 0), {}, sensor_at(90.0, 0, 0));
-  EXPECT_NEAR(rad_to_deg(acc.differences()[0].heading_rad), 180.0, 1e-9);
-  EXPECT_NEAR(rad_to_deg(acc.differences()[1].heading_rad), 180.0, 1e-9);
+  acc.add(gnss_at(90.0, 0, 0), {}, sensor_at(270.0, 0, 0));
+  acc.add(gnss_at(270.0, 0, 0), {}, sensor_at(90.0, 0, 0));
+  EXPECT_NEAR(rad_to_deg(acc.result().heading.difference.mean), 180.0, 1e-9);
+  EXPECT_NEAR(rad_to_deg(epoch_difference(kStart, gnss_at(90.0, 0, 0), sensor_at(270.0, 0, 0)).heading_rad), 180.0, 1e-9);
+  EXPECT_NEAR(rad_to_deg(epoch_difference(kStart, gnss_at(270.0, 0, 0), sensor_at(90.0, 0, 0)).heading_rad), 180.0, 1e-9);
 }
 
 TEST(Comparison, AHeadingOnlySensorComparesHeadingOnly) {
   ComparisonAccumulator acc(kPapersSensor);
-  acc.add(kStart, gnss_at(10.0, 1.0, 2.0), {arcsec_to_rad(17.0), kNaN, arcsec_to_rad(28.0)},
-          AlignedSample{deg_to_rad(10.001), kNaN, kNaN});
+  const AlignedSample heading_only{deg_to_rad(10.001), kNaN, kNaN};
+  acc.add(gnss_at(10.0, 1.0, 2.0), {arcsec_to_rad(17.0), kNaN, arcsec_to_rad(28.0)}, heading_only);
   const Comparison c = acc.result();
   EXPECT_EQ(c.heading.difference.n, 1U);
   EXPECT_TRUE(c.heading.pass);
@@ -290,7 +301,7 @@ TEST(Comparison, AHeadingOnlySensorComparesHeadingOnly) {
     EXPECT_TRUE(std::isnan(a->correction_rad));
     EXPECT_FALSE(a->pass) << "no evidence is no pass";
   }
-  EXPECT_TRUE(std::isnan(acc.differences()[0].pitch_rad));
+  EXPECT_TRUE(std::isnan(epoch_difference(kStart, gnss_at(10.0, 1.0, 2.0), heading_only).pitch_rad));
   EXPECT_EQ(c.gnss_sigma_heading.n, 1U);
   EXPECT_EQ(c.gnss_sigma_pitch.n, 0U) << "an absent sigma is not a zero one";
   EXPECT_EQ(c.gnss_sigma_roll.n, 1U);
@@ -298,9 +309,8 @@ TEST(Comparison, AHeadingOnlySensorComparesHeadingOnly) {
 
 TEST(Comparison, EpochsWithoutTheSensorCountForTable2Only) {
   ComparisonAccumulator acc(kPapersSensor);
-  acc.add(kStart, gnss_at(10.0, 1.0, 2.0), {arcsec_to_rad(17.0), arcsec_to_rad(28.0), arcsec_to_rad(28.0)}, std::nullopt);
+  acc.add(gnss_at(10.0, 1.0, 2.0), {arcsec_to_rad(17.0), arcsec_to_rad(28.0), arcsec_to_rad(28.0)}, std::nullopt);
   const Comparison c = acc.result();
-  EXPECT_TRUE(acc.differences().empty());
   EXPECT_EQ(c.heading.difference.n, 0U);
   EXPECT_FALSE(c.heading.pass);
   EXPECT_EQ(c.gnss_sigma_roll.n, 1U);

@@ -18,7 +18,8 @@ Time at(double s) { return Time::from_calendar({2020, 1, 1, 0, 0, 0.0}, TimeScal
 
 struct Synthetic {
   GnssSeries series;
-  std::vector<EpochDifference> differences;
+  std::vector<ComparedEpoch> compared;
+  Differences differences() const { return {series, compared}; }
 };
 
 /// n epochs at 1 Hz; heading, roll from the callbacks (degrees), difference from `d` (radians).
@@ -30,14 +31,9 @@ Synthetic synthetic(std::size_t n, H heading_deg, R roll_deg, D d) {
     attitude::MarineAttitude a{deg_to_rad(heading_deg(t)), 0.0, deg_to_rad(roll_deg(t))};
     s.series.time.push_back(at(t));
     s.series.attitude.push_back(a);
-    EpochDifference e;
-    e.time = at(t);
-    e.gnss = a;
+    // The sensor off the GNSS attitude by d(t) (to its last bits, which the bins do not see).
     const Eigen::Vector3d x = d(t);
-    e.heading_rad = x[0];
-    e.pitch_rad = x[1];
-    e.roll_rad = x[2];
-    s.differences.push_back(e);
+    s.compared.push_back({i, {a.heading_rad + x[0], a.pitch_rad + x[1], a.roll_rad + x[2]}});
   }
   return s;
 }
@@ -47,7 +43,7 @@ TEST(ErrorBins, HeadingBinsWrapAcrossNorth) {
   const Synthetic s = synthetic(
       20, [](double t) { return std::fmod(350.0 + t, 360.0); }, [](double) { return 0.0; },
       [](double) { return Eigen::Vector3d(1e-4, 0.0, 0.0); });
-  const ErrorBins b = bin_errors(s.differences, s.series, {});
+  const ErrorBins b = bin_errors(s.differences(), s.series, {});
   ASSERT_EQ(b.heading.bins.size(), 1u);
   const ErrorBin& bin = b.heading.bins[0];
   EXPECT_DOUBLE_EQ(bin.centre, 0.0);
@@ -55,7 +51,9 @@ TEST(ErrorBins, HeadingBinsWrapAcrossNorth) {
   EXPECT_EQ(bin.epochs, 20u);
   // Circular mean of 350..9 is 359.5.
   EXPECT_NEAR(bin.variable_mean, 359.5, 1e-9);
-  EXPECT_DOUBLE_EQ(bin.heading.mean_rad, 1e-4);
+  // Each difference is the sensor's heading (the GNSS one + 1e-4, rounded to half a unit in the
+  // last place of a heading below 2 pi: 2^-51 rad) less the GNSS one.
+  EXPECT_NEAR(bin.heading.mean_rad, 1e-4, std::ldexp(1.0, -51));
   EXPECT_TRUE(b.speed.bins.empty());
   EXPECT_EQ(b.speed.epochs_without_value, 20u);
 }
@@ -69,7 +67,7 @@ TEST(ErrorBins, SpeedBinsCentredOnWholeKnotsShowALinearError) {
       [n](double t) { return Eigen::Vector3d(0.01 * (4.6 + 3.8 * t / static_cast<double>(n)), 0.0, 0.0); });
   std::vector<std::optional<double>> speed;
   for (std::size_t i = 0; i < n; ++i) speed.push_back((4.6 + 3.8 * static_cast<double>(i) / static_cast<double>(n)) * 1852.0 / 3600.0);
-  const ErrorBins b = bin_errors(s.differences, s.series, speed, {}, "test");
+  const ErrorBins b = bin_errors(s.differences(), s.series, speed, {}, "test");
   ASSERT_EQ(b.speed.bins.size(), 4u);  // centres 5, 6, 7, 8 kn: [4.5, 5.5) holds 4.6 .. 5.5
   EXPECT_DOUBLE_EQ(b.speed.bins.front().centre, 5.0);
   for (const ErrorBin& bin : b.speed.bins) {
@@ -91,7 +89,7 @@ TEST(ErrorBins, StandardErrorUsesTheEffectiveSampleSize) {
   const Synthetic s = synthetic(
       n, [](double) { return 10.0; }, [](double) { return 0.0; },
       [&x](double t) { return Eigen::Vector3d(x[static_cast<std::size_t>(t)], 0.0, 0.0); });
-  const ErrorBins b = bin_errors(s.differences, s.series, {});
+  const ErrorBins b = bin_errors(s.differences(), s.series, {});
   ASSERT_EQ(b.heading.bins.size(), 1u);
   const BinAngleStatistics& h = b.heading.bins[0].heading;
   // Geyer's estimate of tau_int = 9 on 20000 values is within about 10 % (its sd, Sokal's
@@ -105,10 +103,10 @@ TEST(ErrorBins, RejectsWidthsThatAreNotPositiveOrDoNotDivide360) {
       3, [](double) { return 0.0; }, [](double) { return 0.0; }, [](double) { return Eigen::Vector3d::Zero().eval(); });
   ErrorBinOptions o;
   o.heading_width_deg = 25.0;
-  EXPECT_THROW(bin_errors(s.differences, s.series, {}, o), std::invalid_argument);
+  EXPECT_THROW(bin_errors(s.differences(), s.series, {}, o), std::invalid_argument);
   o = {};
   o.speed_width_kn = 0.0;
-  EXPECT_THROW(bin_errors(s.differences, s.series, {}, o), std::invalid_argument);
+  EXPECT_THROW(bin_errors(s.differences(), s.series, {}, o), std::invalid_argument);
 }
 
 }  // namespace

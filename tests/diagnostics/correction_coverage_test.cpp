@@ -70,7 +70,7 @@ TEST(CorrectionCoverage, The95PercentIntervalCoversTheInjectedBiasInAtLeast93Per
     const std::vector<Eigen::MatrixXd> sens =
         trial::survey_sensitivities(run.attitude, {trial::solve_options(sr.survey), sr.survey.gnss.max_time_offset_s});
     std::set<std::int64_t> compared;
-    for (const calibration::EpochDifference& d : run.differences) compared.insert(d.time.ns());
+    for (const calibration::EpochDifference& d : run.differences()) compared.insert(d.time.ns());
     Eigen::MatrixXd j_bar = Eigen::MatrixXd::Zero(3, delta_b.size());
     std::size_t solved = 0, used = 0;
     for (const attitude::EpochAttitude& e : run.attitude.epochs) {

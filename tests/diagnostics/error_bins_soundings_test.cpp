@@ -99,7 +99,7 @@ TEST(ErrorBinsSimulated, ASpeedDependentHeadingErrorShowsInTheSpeedBins) {
   const calibration::BinnedVariable& speed = run.bins.speed;
   ASSERT_FALSE(run.bins.speed_source.empty());
   // Antenna 1's speed is missing only next to its own missing or float records (~1.5 % each).
-  EXPECT_LT(speed.epochs_without_value, run.differences.size() / 20);
+  EXPECT_LT(speed.epochs_without_value, run.differences().size() / 20);
   // Every well-filled speed bin holds k * its mean speed (the measured speed) in heading, zero
   // in pitch and roll.
   std::size_t checked = 0;

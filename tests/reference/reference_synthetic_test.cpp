@@ -128,7 +128,7 @@ TEST(ReferenceSynthetic, OnlyTheAnglesBothCarryAreCompared) {
   EXPECT_NEAR(rad_to_deg(run.comparison.heading.difference.mean), 0.25, 0.003);
   // The INS's $HEHDT beside its $PSXN,23: not epochs.
   EXPECT_EQ(run.reference_lines.rejected.count(kHeadingOnlyBesideFull), 201u);
-  for (const calibration::EpochDifference& d : run.differences) {
+  for (const calibration::EpochDifference& d : run.differences()) {
     ASSERT_TRUE(std::isnan(d.gnss.pitch_rad) && std::isnan(d.sensor.pitch_rad));
   }
 

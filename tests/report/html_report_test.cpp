@@ -88,9 +88,9 @@ TEST_F(HtmlReport, OnePageWhoseDataIsTheSummary) {
   const nlohmann::json data = nlohmann::json::parse(page.substr(begin, end - begin));
   const nlohmann::json summary = trial::trial_summary(run_);
   EXPECT_EQ(data["summary"], summary);
-  EXPECT_EQ(data["differences"]["epochs"], run_.differences.size());
+  EXPECT_EQ(data["differences"]["epochs"], run_.differences().size());
   EXPECT_FALSE(data["differences"]["reduced"].get<bool>());  // 120 epochs: all drawn
-  EXPECT_GE(data["differences"]["x"].size(), run_.differences.size());
+  EXPECT_GE(data["differences"]["x"].size(), run_.differences().size());
 
   // Every value element names a number of summary.json.
   const std::regex cell("data-summary=\"([^\"]+)\" data-unit=\"([a-z0-9]+)\"");
@@ -122,7 +122,7 @@ TEST_F(HtmlReport, AStreamedRunDrawsTheSameTrack) {
   const nlohmann::json whole = page_data(trial::trial_report_html(run_, survey_, assets))["track"];
   const nlohmann::json track = page_data(streamed)["track"];
   EXPECT_EQ(track, whole);
-  EXPECT_EQ(track["lat"].size(), run_.differences.size());
+  EXPECT_EQ(track["lat"].size(), run_.differences().size());
   for (const nlohmann::json& v : track["lat"]) EXPECT_TRUE(v.is_number());
   // Antenna 1's span is shown, from what the stream kept.
   EXPECT_NE(streamed.find(html_time(run_.attitude.positions.front().records.front().time)), std::string::npos);

@@ -124,18 +124,16 @@ TEST(SvgChart, TextsAreEscaped) {
 TEST(TrialFigures, FourChartsNamedAsTheReportLinksThem) {
   // A turn through north: GNSS heading 350 -> 10 degrees over 200 epochs, the sensor 0.3 degrees
   // ahead; pitch and roll small sinusoids.
-  std::vector<calibration::EpochDifference> d(200);
-  for (std::size_t i = 0; i < d.size(); ++i) {
+  calibration::GnssSeries gnss;
+  std::vector<calibration::ComparedEpoch> compared(200);
+  for (std::size_t i = 0; i < compared.size(); ++i) {
     const double x = static_cast<double>(i);
     const double h = 350.0 + 0.1 * x;
-    d[i].time = Time(0, TimeScale::gpst).plus_seconds(x);
-    d[i].gnss = {deg_to_rad(std::fmod(h, 360.0)), deg_to_rad(std::sin(0.1 * x)), deg_to_rad(2.0 * std::cos(0.1 * x))};
-    d[i].sensor.heading_rad = deg_to_rad(std::fmod(h + 0.3, 360.0));
-    d[i].sensor.pitch_rad = d[i].gnss.pitch_rad;
-    d[i].sensor.roll_rad = d[i].gnss.roll_rad;
-    d[i].heading_rad = deg_to_rad(0.3);
-    d[i].pitch_rad = d[i].roll_rad = 0.0;
+    gnss.time.push_back(Time(0, TimeScale::gpst).plus_seconds(x));
+    gnss.attitude.push_back({deg_to_rad(std::fmod(h, 360.0)), deg_to_rad(std::sin(0.1 * x)), deg_to_rad(2.0 * std::cos(0.1 * x))});
+    compared[i] = {i, {deg_to_rad(std::fmod(h + 0.3, 360.0)), gnss.attitude[i].pitch_rad, gnss.attitude[i].roll_rad}};
   }
+  const calibration::Differences d(gnss, compared);
   const std::vector<Figure> figures = trial_figures(d);
   ASSERT_EQ(figures.size(), 4u);
   const std::string md = figures_markdown(d, "figures");

@@ -40,7 +40,7 @@ namespace fs = std::filesystem;
 // What a field check writes that carries its results, but attitude.csv (report.html without the
 // chart library).
 std::string results(const TrialRun& run, const io::Survey& survey) {
-  return report::comparison_csv(run.differences) + trial_summary(run).dump(2) +
+  return report::comparison_csv(run.differences()) + trial_summary(run).dump(2) +
          trial_report_html(run, survey, report::ReportAssets{});
 }
 
@@ -97,7 +97,7 @@ void expect_written_as_whole_file_run(const io::Survey& survey, const TrialRun& 
   EXPECT_EQ(results(run, survey), results(whole, survey));
   write_trial_outputs(run, survey, dir.string(), report::ReportAssets{});
   EXPECT_EQ(file_text(dir / "attitude.csv"), report::attitude_csv(whole.attitude.epochs));
-  EXPECT_EQ(file_text(dir / "comparison.csv"), report::comparison_csv(whole.differences));
+  EXPECT_EQ(file_text(dir / "comparison.csv"), report::comparison_csv(whole.differences()));
 }
 
 void expect_same_as_whole_file_run(const io::Survey& survey, bool handed_on = true) {

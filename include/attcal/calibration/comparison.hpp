@@ -18,14 +18,15 @@
 /// Statistics of no values are NaN, with n = 0.
 
 #include <cstddef>
+#include <iterator>
 #include <limits>
 #include <optional>
-#include <utility>
-#include <vector>
+#include <span>
 
 #include "attcal/attitude/conventions.hpp"
 #include "attcal/attitude/epoch_attitude.hpp"
 #include "attcal/calibration/alignment.hpp"
+#include "attcal/calibration/gnss_series.hpp"
 #include "attcal/calibration/statistics.hpp"
 #include "attcal/time/time.hpp"
 
@@ -81,34 +82,93 @@ struct EpochDifference {
   double roll_rad = AngleStatistics::kNaN;     ///< sensor - GNSS
 };
 
+/// The compared epoch at `time`: the differences sensor - GNSS formed by the rule above (NaN in
+/// either attitude carries through to that difference).
+EpochDifference epoch_difference(const Time& time, const attitude::MarineAttitude& gnss, const AlignedSample& sensor);
+
+/// A compared epoch as a trial keeps it: its index in the GNSS series it was compared with, and
+/// the sensor aligned there. 32 bytes against EpochDifference's 88: the rest is the series'.
+struct ComparedEpoch {
+  std::size_t epoch = 0;
+  AlignedSample sensor;
+};
+
+/// The compared epochs of a series read as EpochDifferences, each formed when asked
+/// (epoch_difference): a view of the series and of the compared epochs, which must outlive it.
+class Differences {
+ public:
+  /// Reads compared epochs one at a time, by value.
+  class Iterator {
+   public:
+    using value_type = EpochDifference;
+    using difference_type = std::ptrdiff_t;
+    Iterator() = default;
+    Iterator(const Differences* view, std::size_t i) : view_(view), i_(i) {}
+    EpochDifference operator*() const { return (*view_)[i_]; }
+    Iterator& operator++() {
+      ++i_;
+      return *this;
+    }
+    Iterator operator++(int) {
+      Iterator was = *this;
+      ++i_;
+      return was;
+    }
+    bool operator==(const Iterator& other) const { return i_ == other.i_; }
+
+   private:
+    const Differences* view_ = nullptr;
+    std::size_t i_ = 0;
+  };
+
+  Differences() = default;
+  /// Every compared epoch's `epoch` indexes the epochs' times and GNSS attitudes.
+  Differences(std::span<const Time> time, std::span<const attitude::MarineAttitude> gnss,
+              std::span<const ComparedEpoch> compared)
+      : time_(time), gnss_(gnss), compared_(compared) {}
+  /// The same over a series.
+  Differences(const GnssSeries& series, std::span<const ComparedEpoch> compared)
+      : Differences(series.time, series.attitude, compared) {}
+
+  std::size_t size() const { return compared_.size(); }
+  bool empty() const { return compared_.empty(); }
+  EpochDifference operator[](std::size_t i) const {
+    const ComparedEpoch& c = compared_[i];
+    return epoch_difference(time_[c.epoch], gnss_[c.epoch], c.sensor);
+  }
+  EpochDifference front() const { return (*this)[0]; }
+  EpochDifference back() const { return (*this)[size() - 1]; }
+  /// The time of compared epoch i, without forming the rest.
+  const Time& time(std::size_t i) const { return time_[compared_[i].epoch]; }
+  Iterator begin() const { return {this, 0}; }
+  Iterator end() const { return {this, size()}; }
+
+ private:
+  std::span<const Time> time_;
+  std::span<const attitude::MarineAttitude> gnss_;
+  std::span<const ComparedEpoch> compared_;
+};
+
 /// Tables 2 and 3 of one trial.
 struct Comparison {
   AngleComparison heading, pitch, roll;
   AngleStatistics gnss_sigma_heading, gnss_sigma_pitch, gnss_sigma_roll;
 };
 
-/// Streaming comparison: fed once per GNSS epoch, in any order; memory grows with the number of
-/// compared epochs (their differences are kept for comparison.csv), statistics in one pass.
+/// Streaming comparison: fed once per GNSS epoch, in any order; statistics in one pass, in
+/// constant memory (the compared epochs are the caller's to keep, as ComparedEpoch).
 class ComparisonAccumulator {
  public:
   /// Throws InputError unless every nominal accuracy is positive and finite.
   explicit ComparisonAccumulator(const NominalAccuracy& nominal);
 
-  /// Adds one GNSS epoch: its time, its attitude (marine, radians), its standard deviations,
-  /// and the sensor aligned to it (nullopt where the sensor did not cover the epoch: the epoch
-  /// then counts for Table 2 only). An angle enters Table 3 where both attitudes have it.
-  void add(const Time& time, const attitude::MarineAttitude& gnss, const AttitudeSigma& sigma,
-           const std::optional<AlignedSample>& sensor);
+  /// Adds one GNSS epoch: its attitude (marine, radians), its standard deviations, and the
+  /// sensor aligned to it (nullopt where the sensor did not cover the epoch: the epoch then
+  /// counts for Table 2 only). An angle enters Table 3 where both attitudes have it.
+  void add(const attitude::MarineAttitude& gnss, const AttitudeSigma& sigma, const std::optional<AlignedSample>& sensor);
   /// The same for a solved epoch of the attitude solution: its attitude and the standard
   /// deviations of its covariance (EpochAttitude::sd_rad()).
   void add(const attitude::EpochAttitude& epoch, const std::optional<AlignedSample>& sensor);
-
-  /// The compared epochs, in the order added (those with a sensor sample).
-  const std::vector<EpochDifference>& differences() const { return differences_; }
-  /// The same, moved out (the statistics stay).
-  std::vector<EpochDifference> take_differences() { return std::move(differences_); }
-  /// Room for `epochs` compared epochs.
-  void reserve(std::size_t epochs) { differences_.reserve(epochs); }
 
   /// Tables 2 and 3 over everything added so far.
   Comparison result() const;
@@ -117,7 +177,6 @@ class ComparisonAccumulator {
   NominalAccuracy nominal_;
   RunningStatistics d_heading_, d_pitch_, d_roll_;
   RunningStatistics sigma_heading_, sigma_pitch_, sigma_roll_;
-  std::vector<EpochDifference> differences_;
 };
 
 }  // namespace attcal::calibration

@@ -94,7 +94,7 @@ struct ErrorBins {
 /// rate); `speed_mps`: per epoch of the series, antenna 1's speed over ground (m/s), nullopt
 /// where unknown (an empty span: no speed at all). Throws std::invalid_argument for a width
 /// that is not positive, or a heading width that does not divide 360.
-ErrorBins bin_errors(std::span<const EpochDifference> differences, const GnssSeries& series,
+ErrorBins bin_errors(const Differences& differences, const GnssSeries& series,
                      std::span<const std::optional<double>> speed_mps, const ErrorBinOptions& options = {},
                      std::string speed_source = {});
 

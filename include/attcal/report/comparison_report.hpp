@@ -27,10 +27,10 @@ nlohmann::json difference_json(const calibration::AngleStatistics& s);
 /// (differences sensor - GNSS, heading wrapped to (-180, 180] deg; empty where an angle is
 /// missing). `against` names the columns of what the sensor is compared with ("gnss",
 /// "reference": reference_heading_deg, ...).
-std::string comparison_csv(std::span<const calibration::EpochDifference> differences, std::string_view against = "gnss");
+std::string comparison_csv(const calibration::Differences& differences, std::string_view against = "gnss");
 
 /// comparison_csv, handed to `write` in pieces of about kTextPieceBytes as it is formatted.
-void write_comparison_csv(std::span<const calibration::EpochDifference> differences, const TextSink& write,
+void write_comparison_csv(const calibration::Differences& differences, const TextSink& write,
                           std::string_view against = "gnss");
 
 /// Table 2 (GNSS precision) and Table 3 (sensor - GNSS) as Markdown tables in the paper's

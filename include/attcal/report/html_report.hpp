@@ -58,7 +58,7 @@ struct HtmlReportInput {
   const DataSpan& epochs;                                     ///< every GNSS epoch
   const calibration::GnssSeries& solved;                      ///< the solved GNSS epochs, time order
   std::span<const Eigen::Vector3d> solved_sd_rad;             ///< their sd of heading, pitch, roll, radians
-  std::span<const calibration::EpochDifference> differences;  ///< every compared epoch, time order
+  calibration::Differences differences;  ///< every compared epoch, time order
   std::span<const TrackPoint> track;                          ///< one per difference
   std::span<const DataSpan> spans;
 };

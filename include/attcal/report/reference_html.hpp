@@ -31,7 +31,7 @@ struct ReferenceHtmlInput {
   const io::Survey& survey;       ///< with [sensor] and [reference]
   const nlohmann::json& summary;  ///< summary.json of the run, as written
   const calibration::Comparison& comparison;
-  std::span<const calibration::EpochDifference> differences;  ///< every compared epoch, time order
+  calibration::Differences differences;  ///< every compared epoch, time order
   std::array<bool, 3> compared{};  ///< heading, pitch, roll
   std::span<const DataSpan> spans;
 };

@@ -24,10 +24,10 @@ struct Figure {
 
 /// heading.svg, pitch.svg, roll.svg and differences.svg of the compared epochs; none without
 /// any.
-std::vector<Figure> trial_figures(std::span<const calibration::EpochDifference> differences);
+std::vector<Figure> trial_figures(const calibration::Differences& differences);
 
 /// The "## Figures" section of report.md linking the figures trial_figures makes of the same
 /// epochs, in folder `dir` ("figures") beside it; empty without any epoch.
-std::string figures_markdown(std::span<const calibration::EpochDifference> differences, const std::string& dir);
+std::string figures_markdown(const calibration::Differences& differences, const std::string& dir);
 
 }  // namespace attcal::report

@@ -76,8 +76,13 @@ struct ReferenceRun {
   AngleCoverage angles;
   /// Table 3 of sensor - reference; the gnss_sigma_* statistics are empty (n = 0).
   calibration::Comparison comparison;
-  /// One per compared epoch; `gnss` holds the reference's angles (NaN where not compared).
-  std::vector<calibration::EpochDifference> differences;
+  /// The reference's samples as the epochs compared with (step 4): strictly increasing times,
+  /// the reference's angles (NaN where not compared).
+  calibration::GnssSeries reference_epochs;
+  /// One per compared epoch, indexing reference_epochs.
+  std::vector<calibration::ComparedEpoch> compared;
+  /// The compared epochs with both attitudes and their differences (`gnss`: the reference's).
+  calibration::Differences differences() const { return {reference_epochs, compared}; }
   ReferenceEpochs epochs;
   report::InputAccount sensor_lines;     ///< lines == used + rejected.total()
   report::InputAccount reference_lines;  ///< lines == used + rejected.total()

@@ -47,7 +47,10 @@ struct TrialRun {
   /// samples: how many there were and their first and last times, on the sensor's own scale.
   std::optional<RecordSpan> sensor_samples;
   calibration::Comparison comparison;
-  std::vector<calibration::EpochDifference> differences;  ///< one per compared epoch
+  /// One per compared epoch, in time order, indexing solved.series.
+  std::vector<calibration::ComparedEpoch> compared;
+  /// The compared epochs with both attitudes and their differences (a view of solved and compared).
+  calibration::Differences differences() const { return {solved.series, compared}; }
   /// gnss == compared + rejected.total(): solved epochs the sensor did not cover are counted
   /// under the alignment's reason.
   report::EpochAccount epochs;
