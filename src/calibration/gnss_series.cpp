@@ -52,11 +52,4 @@ std::optional<Eigen::Vector3d> attitude_rate(const GnssSeries& series, std::size
                          (b.roll_rad - a.roll_rad) / dt);
 }
 
-std::vector<std::optional<Eigen::Vector3d>> attitude_rates(const GnssSeries& series) {
-  std::vector<std::optional<Eigen::Vector3d>> rates(series.size());
-  const double limit_ns = rate_spacing_limit_ns(series);
-  for (std::size_t k = 0; k < series.size(); ++k) rates[k] = attitude_rate(series, k, limit_ns);
-  return rates;
-}
-
 }  // namespace attcal::calibration

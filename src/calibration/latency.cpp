@@ -20,26 +20,34 @@ struct AngleSums {
   double sxy = 0.0, sxx = 0.0, syy = 0.0;
 };
 
-AngleSums angle_sums(std::span<const Eigen::Vector3d> difference, std::span<const std::optional<Eigen::Vector3d>> rates,
-                     int a) {
-  AngleSums s;
+// The three angles' sums, each over the epochs with a rate and that angle's difference: the
+// means, then the centred sums; the rates formed epoch by epoch (attitude_rate), never kept.
+void angle_sums(const GnssSeries& series, std::span<const Eigen::Vector3d> difference, double limit_ns,
+                AngleSums (&s)[3]) {
   for (std::size_t k = 0; k < difference.size(); ++k) {
-    if (!rates[k] || std::isnan(difference[k][a])) continue;
-    ++s.n;
-    s.d_mean += difference[k][a];
-    s.w_mean += (*rates[k])[a];
+    const std::optional<Eigen::Vector3d> rate = attitude_rate(series, k, limit_ns);
+    for (int a = 0; rate && a < 3; ++a) {
+      if (std::isnan(difference[k][a])) continue;
+      ++s[a].n;
+      s[a].d_mean += difference[k][a];
+      s[a].w_mean += (*rate)[a];
+    }
   }
-  if (s.n == 0) return s;
-  s.d_mean /= static_cast<double>(s.n);
-  s.w_mean /= static_cast<double>(s.n);
+  for (AngleSums& t : s) {
+    if (t.n == 0) continue;
+    t.d_mean /= static_cast<double>(t.n);
+    t.w_mean /= static_cast<double>(t.n);
+  }
   for (std::size_t k = 0; k < difference.size(); ++k) {
-    if (!rates[k] || std::isnan(difference[k][a])) continue;
-    const double y = difference[k][a] - s.d_mean, x = (*rates[k])[a] - s.w_mean;
-    s.sxy += x * y;
-    s.sxx += x * x;
-    s.syy += y * y;
+    const std::optional<Eigen::Vector3d> rate = attitude_rate(series, k, limit_ns);
+    for (int a = 0; rate && a < 3; ++a) {
+      if (s[a].n == 0 || std::isnan(difference[k][a])) continue;
+      const double y = difference[k][a] - s[a].d_mean, x = (*rate)[a] - s[a].w_mean;
+      s[a].sxy += x * y;
+      s[a].sxx += x * x;
+      s[a].syy += y * y;
+    }
   }
-  return s;
 }
 
 // Pooled pitch/roll correlation of sensor and GNSS with the sensor aligned at each of `at`,
@@ -125,14 +133,13 @@ std::vector<double> pooled_correlations(const GnssSeries& series, const SampleSt
   return correlation;
 }
 
-}  // namespace
-
-LatencyFit fit_latency(const GnssSeries& series, std::span<const Eigen::Vector3d> difference,
-                       std::span<const std::optional<Eigen::Vector3d>> rates) {
+// fit_latency with the series' rate spacing limit and grid indices formed by the caller, once for
+// every fit of an estimate.
+LatencyFit fit_on_grid(const GnssSeries& series, std::span<const Eigen::Vector3d> difference, double limit_ns,
+                       std::span<const std::int64_t> grid_index) {
   LatencyFit fit;
-  const TimeGrid grid = time_grid(series.time);
   AngleSums sums[3];
-  for (int a = 0; a < 3; ++a) sums[a] = angle_sums(difference, rates, a);
+  angle_sums(series, difference, limit_ns, sums);
 
   // Weights: first from each angle's spread about its mean, then from its residuals.
   double weight[3];
@@ -171,19 +178,20 @@ LatencyFit fit_latency(const GnssSeries& series, std::span<const Eigen::Vector3d
   psi.reserve(difference.size());  // at most one per epoch: never grown by doubling
   index.reserve(difference.size());
   for (std::size_t k = 0; k < difference.size(); ++k) {
-    if (!rates[k]) continue;
+    const std::optional<Eigen::Vector3d> rate = attitude_rate(series, k, limit_ns);
+    if (!rate) continue;
     double p = 0.0;
     bool any = false;
     for (int a = 0; a < 3; ++a) {
       if (std::isnan(difference[k][a]) || weight[a] == 0.0) continue;
-      const double x = (*rates[k])[a] - sums[a].w_mean;
+      const double x = (*rate)[a] - sums[a].w_mean;
       const double e = (difference[k][a] - sums[a].d_mean) + tau * x;
       p += -weight[a] * x * e / d;
       any = true;
     }
     if (!any) continue;
     psi.push_back(p);
-    index.push_back(grid.index[k]);
+    index.push_back(grid_index[k]);
   }
   fit.epochs = psi.size();
   if (fit.epochs < kMinEpochs) return fit;
@@ -198,6 +206,12 @@ LatencyFit fit_latency(const GnssSeries& series, std::span<const Eigen::Vector3d
   return fit;
 }
 
+}  // namespace
+
+LatencyFit fit_latency(const GnssSeries& series, std::span<const Eigen::Vector3d> difference) {
+  return fit_on_grid(series, difference, rate_spacing_limit_ns(series), time_grid(series.time).index);
+}
+
 LatencyEstimate estimate_latency(const GnssSeries& series, const SampleStore& sensor,
                                  const AlignOptions& configured, const LatencyOptions& options) {
   std::string why;
@@ -207,14 +221,15 @@ LatencyEstimate estimate_latency(const GnssSeries& series, const SampleStore& se
     throw InputError("latency estimate: options out of range");
   }
   LatencyEstimate est;
-  const std::vector<std::optional<Eigen::Vector3d>> rates = attitude_rates(series);
+  const double limit_ns = rate_spacing_limit_ns(series);
+  const std::vector<std::int64_t> grid_index = time_grid(series.time).index;
   AlignOptions at = configured;
 
   double tau = 0.0;
   LatencyFit fit;
   for (int it = 0; it < options.max_iterations; ++it) {
     at.latency_s = configured.latency_s + tau;
-    fit = fit_latency(series, aligned_differences(series, sensor, at), rates);
+    fit = fit_on_grid(series, aligned_differences(series, sensor, at), limit_ns, grid_index);
     est.iterations = it + 1;
     if (!fit.ok) {
       est.why = "too few compared epochs with a GNSS rate, or no motion";

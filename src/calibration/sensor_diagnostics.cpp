@@ -77,9 +77,8 @@ double SensitivityMean::systematic_sd(int a, double sigma_m) const {
 SensorDiagnostics diagnose_sensor(const GnssSeries& series, SampleStore sensor,
                                   const AlignOptions& configured, const SurveyPropagation* survey) {
   SensorDiagnostics out;
-  const TimeGrid grid = time_grid(series.time);
-
   out.latency = estimate_latency(series, sensor, configured);
+  const TimeGrid grid = time_grid(series.time);  // after the latency, which forms its own
   out.uncertainty = uncertainty_at(series, aligned_differences(series, sensor, configured), grid.index, survey,
                                    out.has_systematic);
 

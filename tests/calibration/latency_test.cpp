@@ -17,7 +17,7 @@ namespace {
 
 using testing::SensorErrors;
 
-TEST(AttitudeRates, CentralDifferencesUnwrapHeadingAndSkipGaps) {
+TEST(AttitudeRate, CentralDifferencesUnwrapHeadingAndSkipGaps) {
   GnssSeries s;
   const Time t0 = testing::start();
   // Heading across north at 2 deg/s, pitch at 1 deg/s; epoch 3 missing (t = 0.6 s).
@@ -25,7 +25,8 @@ TEST(AttitudeRates, CentralDifferencesUnwrapHeadingAndSkipGaps) {
     s.time.push_back(t0.plus_seconds(t));
     s.attitude.push_back({wrap_two_pi(deg_to_rad(359.5 + 2.0 * t)), deg_to_rad(1.0 * t), 0.0});
   }
-  const auto rates = attitude_rates(s);
+  std::vector<std::optional<Eigen::Vector3d>> rates;
+  for (std::size_t k = 0; k < s.size(); ++k) rates.push_back(attitude_rate(s, k, rate_spacing_limit_ns(s)));
   ASSERT_EQ(rates.size(), 6U);
   EXPECT_FALSE(rates[0]);
   ASSERT_TRUE(rates[1]);
@@ -84,8 +85,7 @@ TEST(Latency, OneFitIsBiasedByTheRatesButTheIterationIsNot) {
   e.tau_s = 0.2;
   e.noise_rad = {arcsec_to_rad(30.0), arcsec_to_rad(20.0), arcsec_to_rad(20.0)};
   const auto sensor = testing::sensor_log(600.0, 0.03, e, 6);
-  const LatencyFit one = fit_latency(gnss, aligned_differences(gnss, sensor_angles(sensor), AlignOptions{}),
-                                     attitude_rates(gnss));
+  const LatencyFit one = fit_latency(gnss, aligned_differences(gnss, sensor_angles(sensor), AlignOptions{}));
   ASSERT_TRUE(one.ok);
   EXPECT_GT(one.tau_s, 0.21);
   const LatencyEstimate est = estimate_latency(gnss, sensor_angles(sensor), AlignOptions{});

@@ -9,7 +9,7 @@
 /// Variables, per compared epoch (all from the GNSS side, not from the sensor under test):
 ///   heading     the GNSS heading, degrees [0, 360), bins wrapping across north;
 ///   turn_rate   |heading rate| of the GNSS attitude, degrees per second, by central
-///               differences (gnss_series.hpp attitude_rates: the sea-state yaw is in it);
+///               differences (gnss_series.hpp attitude_rate: the sea-state yaw is in it);
 ///   speed       speed over ground of antenna 1, knots, from its positions (see trial_run.hpp
 ///               vessel_speed_mps: central differences of the ECEF positions, horizontal part
 ///               in the local ENU frame of the record);

@@ -37,23 +37,20 @@ Eigen::Vector3d attitude_difference(const AlignedSample& sensor, const attitude:
 std::vector<Eigen::Vector3d> aligned_differences(const GnssSeries& series, const SampleStore& sensor,
                                                  const AlignOptions& options);
 
-/// Angular rates of the GNSS attitude by central differences (rad/s, marine angles: heading
-/// rate clockwise positive), at each epoch of the series:
+/// 1.5 times the series' median spacing, ns: the largest spacing to a neighbour across which
+/// attitude_rate differences (NaN with fewer than three epochs).
+double rate_spacing_limit_ns(const GnssSeries& series);
+
+/// The angular rate of the GNSS attitude at epoch k of the series by central differences (rad/s,
+/// marine angles: heading rate clockwise positive):
 ///     rate_k = (x_{k+1} - x_{k-1}) / (t_{k+1} - t_{k-1}),
 /// the heading difference unwrapped (wrapped to (-pi, pi]) so that a turn across north is a
 /// small rate. nullopt where either neighbour is missing: the first and last epochs, and every
-/// epoch with a spacing to a neighbour above 1.5 times the series' median spacing (a rejected
-/// epoch or a gap between them). The central difference of a sinusoid of angular frequency w is
-/// low by the factor sin(w dt) / (w dt) (dt the spacing): 0.5 % at w dt = 0.17 (a 7.5 s roll
-/// period at 5 Hz), 11 % at 1 Hz; latency.hpp iterates so that this error does not bias the
-/// estimate.
-std::vector<std::optional<Eigen::Vector3d>> attitude_rates(const GnssSeries& series);
-
-/// 1.5 times the series' median spacing, ns: the largest spacing to a neighbour across which
-/// attitude_rates differences (NaN with fewer than three epochs).
-double rate_spacing_limit_ns(const GnssSeries& series);
-/// attitude_rates(series)[k], with `limit_ns` = rate_spacing_limit_ns(series): for a few epochs
-/// without the whole vector.
+/// epoch with a spacing to a neighbour above `limit_ns` (rate_spacing_limit_ns(series): a
+/// rejected epoch or a gap between them). Formed epoch by epoch, never kept for the whole series.
+/// The central difference of a sinusoid of angular frequency w is low by the factor
+/// sin(w dt) / (w dt) (dt the spacing): 0.5 % at w dt = 0.17 (a 7.5 s roll period at 5 Hz), 11 %
+/// at 1 Hz; latency.hpp iterates so that this error does not bias the estimate.
 std::optional<Eigen::Vector3d> attitude_rate(const GnssSeries& series, std::size_t k, double limit_ns);
 
 }  // namespace attcal::calibration

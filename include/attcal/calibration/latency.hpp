@@ -9,7 +9,7 @@
 /// tau x'(t), so per angle a (heading, pitch, roll) and compared epoch k
 ///     d_{a,k} = b_a - tau * w_{a,k} + e_{a,k},
 /// d = sensor - GNSS (gnss_series.hpp), w the GNSS attitude's angular rate by central
-/// differences (attitude_rates). Epochs without a rate (a neighbour missing, a gap) are left out.
+/// differences (attitude_rate). Epochs without a rate (a neighbour missing, a gap) are left out.
 /// Weighted least squares with one weight per angle, 1 / s_a^2, s_a^2 the angle's residual
 /// variance (from an unweighted first fit, then refitted once); eliminating the biases,
 ///     tau = - sum_a w_a sum_k (d_{a,k} - dbar_a)(w_{a,k} - wbar_a) / D,
@@ -62,10 +62,9 @@ struct LatencyFit {
   Eigen::Vector3d residual_sd_rad = Eigen::Vector3d::Constant(kNaN);  ///< s_a
 };
 
-/// Fits the model to the differences (per epoch of `series`, NaN where absent) with the rates of
-/// attitude_rates(series). `difference` has one entry per epoch of the series.
-LatencyFit fit_latency(const GnssSeries& series, std::span<const Eigen::Vector3d> difference,
-                       std::span<const std::optional<Eigen::Vector3d>> rates);
+/// Fits the model to the differences (per epoch of `series`, NaN where absent) with the series'
+/// rates (attitude_rate, formed epoch by epoch). `difference` has one entry per epoch of the series.
+LatencyFit fit_latency(const GnssSeries& series, std::span<const Eigen::Vector3d> difference);
 
 struct LatencyOptions {
   int max_iterations = 10;       ///< re-alignments; >= 1
