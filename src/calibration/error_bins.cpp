@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
 #include <map>
 #include <stdexcept>
+#include <utility>
 
 #include "attcal/calibration/autocorrelation.hpp"
 #include "attcal/core/angle.hpp"
@@ -14,26 +17,38 @@ namespace {
 
 constexpr double kKnotMps = 1852.0 / 3600.0;  // metres per second in one knot (exact)
 
-/// Bins one variable: value[i] for difference i (nullopt where unknown).
+/// Bins one variable: value[i] for difference i (not finite where unknown).
 BinnedVariable bin_variable(std::string name, std::string unit, double width, bool circular,
-                            std::span<const std::optional<double>> value, const Differences& d,
-                            std::span<const std::int64_t> grid) {
+                            std::span<const double> value, const Differences& d, std::span<const std::int64_t> grid) {
   BinnedVariable out;
   out.name = std::move(name);
   out.unit = std::move(unit);
   out.width = width;
   const auto bins_per_turn = circular ? static_cast<long long>(std::llround(360.0 / width)) : 0LL;
-  std::map<long long, std::vector<std::size_t>> members;
-  for (std::size_t i = 0; i < value.size(); ++i) {
-    if (!value[i] || !std::isfinite(*value[i])) {
-      ++out.epochs_without_value;
-      continue;
-    }
-    long long k = std::llround(*value[i] / width);
-    if (circular) k = ((k % bins_per_turn) + bins_per_turn) % bins_per_turn;
-    members[k].push_back(i);
+  const auto bin_of = [&](double v) {
+    const long long k = std::llround(v / width);
+    return circular ? ((k % bins_per_turn) + bins_per_turn) % bins_per_turn : k;
+  };
+  // The differences of each bin, in order: counted per bin, then placed (a counting sort), one
+  // index per difference with a value.
+  std::map<long long, std::size_t> first;  // bin -> its count, then where its members begin
+  for (const double v : value) {
+    if (std::isfinite(v)) ++first[bin_of(v)];
   }
-  for (const auto& [k, idx] : members) {
+  std::size_t with_value = 0;
+  for (auto& [k, count] : first) with_value += std::exchange(count, with_value);
+  out.epochs_without_value = value.size() - with_value;
+  std::vector<std::size_t> members(with_value);
+  {
+    std::map<long long, std::size_t> next = first;
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      if (std::isfinite(value[i])) members[next[bin_of(value[i])]++] = i;
+    }
+  }
+  for (auto at = first.begin(); at != first.end(); ++at) {
+    const long long k = at->first;
+    const std::size_t end = std::next(at) == first.end() ? with_value : std::next(at)->second;
+    const std::span<const std::size_t> idx(members.data() + at->second, end - at->second);
     ErrorBin b;
     b.centre = static_cast<double>(k) * width;
     b.low = b.centre - 0.5 * width;
@@ -43,15 +58,15 @@ BinnedVariable bin_variable(std::string name, std::string unit, double width, bo
     if (circular) {
       double s = 0.0, c = 0.0;
       for (std::size_t i : idx) {
-        s += std::sin(deg_to_rad(*value[i]));
-        c += std::cos(deg_to_rad(*value[i]));
+        s += std::sin(deg_to_rad(value[i]));
+        c += std::cos(deg_to_rad(value[i]));
       }
       double m = rad_to_deg(std::atan2(s, c));
       if (m < 0.0) m += 360.0;
       b.variable_mean = m;
     } else {
       double sum = 0.0;
-      for (std::size_t i : idx) sum += *value[i];
+      for (std::size_t i : idx) sum += value[i];
       b.variable_mean = sum / static_cast<double>(idx.size());
     }
     for (int a = 0; a < 3; ++a) {
@@ -91,7 +106,7 @@ BinAngleStatistics bin_statistics(std::span<const double> values, std::span<cons
 }
 
 ErrorBins bin_errors(const Differences& differences, const GnssSeries& series,
-                     std::span<const std::optional<double>> speed_mps, const ErrorBinOptions& o,
+                     std::span<const double> speed_mps, const ErrorBinOptions& o,
                      std::string speed_source) {
   for (double w : {o.heading_width_deg, o.turn_rate_width_deg_s, o.speed_width_kn, o.roll_width_deg, o.pitch_width_deg}) {
     if (!(w > 0.0) || !std::isfinite(w)) throw std::invalid_argument("bin_errors: bin widths must be positive");
@@ -115,13 +130,14 @@ ErrorBins bin_errors(const Differences& differences, const GnssSeries& series,
     grid_index = time_grid(times).index;
   }
   auto of_difference = [&](auto value) {
-    std::vector<std::optional<double>> v(n);
+    std::vector<double> v(n);
     for (std::size_t i = 0; i < n; ++i) v[i] = value(differences[i]);
     return v;
   };
-  // at_series(value): value(j) at the series epoch j of each difference, where there is one.
+  // at_series(value): value(j) at the series epoch j of each difference, where there is one
+  // (NaN where not).
   auto at_series = [&](auto value) {
-    std::vector<std::optional<double>> v(n);
+    std::vector<double> v(n, std::numeric_limits<double>::quiet_NaN());
     std::size_t j = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const EpochDifference& d = differences[i];
@@ -138,17 +154,15 @@ ErrorBins bin_errors(const Differences& differences, const GnssSeries& series,
   {
     const double limit_ns = rate_spacing_limit_ns(series);
     out.turn_rate = bin_variable("turn_rate", "deg/s", o.turn_rate_width_deg_s, false,
-                                 at_series([&](std::size_t j) -> std::optional<double> {
+                                 at_series([&](std::size_t j) {
                                    const std::optional<Eigen::Vector3d> rate = attitude_rate(series, j, limit_ns);
-                                   if (!rate) return std::nullopt;
-                                   return std::abs(rad_to_deg((*rate)[0]));
+                                   return rate ? std::abs(rad_to_deg((*rate)[0])) : std::numeric_limits<double>::quiet_NaN();
                                  }),
                                  differences, grid_index);
   }
   out.speed = bin_variable("speed", "kn", o.speed_width_kn, false,
-                           at_series([&](std::size_t j) -> std::optional<double> {
-                             if (speed_mps.empty() || !speed_mps[j]) return std::nullopt;
-                             return *speed_mps[j] / kKnotMps;
+                           at_series([&](std::size_t j) {
+                             return speed_mps.empty() ? std::numeric_limits<double>::quiet_NaN() : speed_mps[j] / kKnotMps;
                            }),
                            differences, grid_index);
   out.roll = bin_variable("roll", "deg", o.roll_width_deg, false,

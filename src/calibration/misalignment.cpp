@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "attcal/calibration/autocorrelation.hpp"
@@ -74,32 +75,34 @@ Eigen::Matrix3d angle_jacobian(const Eigen::Matrix3d& m) {
 MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttitude> gnss,
                                            std::span<const std::optional<AlignedSample>> sensor,
                                            std::span<const std::int64_t> grid_index) {
+  return estimate_misalignment(gnss, [&sensor](std::size_t k) { return sensor[k]; }, grid_index);
+}
+
+MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttitude> gnss, const SensorAtEpoch& sensor_at,
+                                           std::span<const std::int64_t> grid_index) {
   MisalignmentEstimate est;
   // An epoch used: R_g as a unit quaternion (a third of the matrix's memory, the matrix formed
-  // where it is used), and the epoch's place in the inputs; its grid index is in `index`.
+  // where it is used), the sensor's angles and the epoch's place in the inputs; its grid index is
+  // in `index`. 64 bytes.
   struct Epoch {
-    Eigen::Quaterniond q_g;
+    Eigen::Quaternion<double, Eigen::DontAlign> q_g;
+    attitude::MarineAttitude sensor;
     std::size_t k;
     Eigen::Matrix3d r_g() const { return q_g.toRotationMatrix(); }
   };
-  // The sensor's angles at an epoch.
-  auto sensor_angles = [&](const Epoch& e) {
-    const AlignedSample& a = *sensor[e.k];
-    return attitude::MarineAttitude{a.heading_rad, a.pitch_rad, a.roll_rad};
-  };
-  auto usable = [&](std::size_t k) {
-    return sensor[k] && !std::isnan(sensor[k]->pitch_rad) && !std::isnan(sensor[k]->roll_rad);
-  };
   std::vector<Epoch> epochs;
   std::vector<std::int64_t> index;
-  std::size_t usable_epochs = 0;
-  for (std::size_t k = 0; k < gnss.size(); ++k) usable_epochs += usable(k) ? 1 : 0;
-  epochs.reserve(usable_epochs);  // exactly: the largest vectors here, never grown by doubling
-  index.reserve(usable_epochs);
+  epochs.reserve(gnss.size());  // at most one per epoch: the largest vector here, never grown by doubling
+  index.reserve(gnss.size());
   for (std::size_t k = 0; k < gnss.size(); ++k) {
-    if (!usable(k)) continue;
-    epochs.push_back({attitude::quaternion_ll_to_bf(attitude::to_paper(gnss[k])), k});
+    const std::optional<AlignedSample> a = sensor_at(k);
+    if (!a || std::isnan(a->pitch_rad) || std::isnan(a->roll_rad)) continue;
+    epochs.push_back({attitude::quaternion_ll_to_bf(attitude::to_paper(gnss[k])), {a->heading_rad, a->pitch_rad, a->roll_rad}, k});
     index.push_back(grid_index[k]);
+  }
+  if (epochs.size() < epochs.capacity() / 2) {  // a sensor that covers little of the series
+    epochs.shrink_to_fit();
+    index.shrink_to_fit();
   }
   est.epochs = epochs.size();
   if (epochs.size() < kMinEpochs) {
@@ -110,7 +113,7 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   // 1. Chordal mean projected onto SO(3).
   Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
   for (const Epoch& e : epochs) {
-    attitude::MarineAttitude s = sensor_angles(e);
+    attitude::MarineAttitude s = e.sensor;
     if (std::isnan(s.heading_rad)) s.heading_rad = gnss[e.k].heading_rad;
     sum += attitude::rotation_ll_to_bf(attitude::to_paper(s)) * e.r_g().transpose();
   }
@@ -121,17 +124,30 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
 
   // 2. Gauss-Newton on so(3), per-angle weights from the residuals.
   const std::size_t n = epochs.size();
-  std::vector<Eigen::Vector3d> r(n);
-  // What one pass at r_hat gives: the residuals r, and per angle a the unweighted normal-equation
-  // sums over the epochs that have the angle, sum J_a^T J_a and sum J_a^T r_a (J_a row a of the
-  // epoch's Jacobian), with the count and the residuals' sum of squares. The weights are
-  // constants per angle, so H = sum_a w_a sum J_a^T J_a and g = sum_a w_a sum J_a^T r_a come
-  // after the pass, with w_a from that same pass's residuals. Partial sums per chunk of kChunk
-  // epochs, added in order.
+  // Epoch k's Jacobian and residuals at r_hat (NaN where the sensor lacks the angle), formed
+  // where they are used, never kept.
+  const auto linearised = [&](std::size_t k, Eigen::Matrix3d& j) {
+    const Eigen::Matrix3d m = r_hat * epochs[k].r_g();
+    j = angle_jacobian(m);
+    return residual(epochs[k].sensor, attitude::to_marine(attitude::paper_angles_from_rotation(m)));
+  };
+  // The sensor - GNSS difference of angle a at epoch k, before the rotation.
+  const auto before = [&](std::size_t k, int a) {
+    const attitude::MarineAttitude& g = gnss[epochs[k].k];
+    const attitude::MarineAttitude& s = epochs[k].sensor;
+    return a == 0 ? wrap_pi(s.heading_rad - g.heading_rad) : a == 1 ? s.pitch_rad - g.pitch_rad : s.roll_rad - g.roll_rad;
+  };
+  // What one pass at r_hat gives: per angle a the unweighted normal-equation sums over the epochs
+  // that have the angle, sum J_a^T J_a and sum J_a^T r_a (J_a row a of the epoch's Jacobian),
+  // with the count, the residuals' sum and sum of squares and the sum of the differences before
+  // the rotation. The weights are constants per angle, so H = sum_a w_a sum J_a^T J_a and
+  // g = sum_a w_a sum J_a^T r_a come after the pass, with w_a from that same pass's residuals.
+  // Partial sums per chunk of kChunk epochs, added in order.
   struct Sums {
     Eigen::Matrix3d jj[3] = {Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero()};
     Eigen::Vector3d jr[3] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
     Eigen::Vector3d ss = Eigen::Vector3d::Zero(), count = Eigen::Vector3d::Zero();
+    Eigen::Vector3d sum_r = Eigen::Vector3d::Zero(), sum_before = Eigen::Vector3d::Zero();
   };
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
   std::vector<Sums> part(chunks);
@@ -139,16 +155,17 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     detail::parallel_ranges(chunks, [&](std::size_t begin, std::size_t end) {
       for (std::size_t c = begin; c < end; ++c) {
         Sums p;
+        Eigen::Matrix3d j;
         for (std::size_t k = c * kChunk; k < std::min(n, (c + 1) * kChunk); ++k) {
-          const Eigen::Matrix3d m = r_hat * epochs[k].r_g();
-          r[k] = residual(sensor_angles(epochs[k]), attitude::to_marine(attitude::paper_angles_from_rotation(m)));
-          const Eigen::Matrix3d j = angle_jacobian(m);
+          const Eigen::Vector3d r = linearised(k, j);
           for (int a = 0; a < 3; ++a) {
-            if (std::isnan(r[k][a])) continue;
+            if (std::isnan(r[a])) continue;
             p.jj[a] += j.row(a).transpose() * j.row(a);
-            p.jr[a] += j.row(a).transpose() * r[k][a];
-            p.ss[a] += r[k][a] * r[k][a];
+            p.jr[a] += j.row(a).transpose() * r[a];
+            p.ss[a] += r[a] * r[a];
             p.count[a] += 1.0;
+            p.sum_r[a] += r[a];
+            p.sum_before[a] += before(k, a);
           }
         }
         part[c] = p;
@@ -162,6 +179,8 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
       }
       t.ss += p.ss;
       t.count += p.count;
+      t.sum_r += p.sum_r;
+      t.sum_before += p.sum_before;
     }
     return t;
   };
@@ -190,54 +209,50 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     est.iterations = it + 1;
     if (delta.norm() < kTolerance) break;
   }
-  weigh(linearise());
+  const Sums last = linearise();
+  weigh(last);
   std::vector<Sums>().swap(part);
-  // Explained spread over the same epochs: the means, then the spreads about them (here, before
-  // the scores, so that the residuals and epochs are released before the sandwich).
+  // The means of the explained spread (the population std about them, per angle, over the
+  // epochs that have the angle), before and after the rotation.
+  Eigen::Vector3d mean_before = Eigen::Vector3d::Zero(), mean_after = Eigen::Vector3d::Zero();
   for (int a = 0; a < 3; ++a) {
-    const auto before = [&](std::size_t k) {
-      const attitude::MarineAttitude& gk = gnss[epochs[k].k];
-      const attitude::MarineAttitude sk = sensor_angles(epochs[k]);
-      return a == 0 ? wrap_pi(sk.heading_rad - gk.heading_rad) : a == 1 ? sk.pitch_rad - gk.pitch_rad : sk.roll_rad - gk.roll_rad;
-    };
-    double mb = 0.0, ma = 0.0;
-    std::size_t count = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      if (std::isnan(r[k][a])) continue;
-      mb += before(k);
-      ma += r[k][a];
-      ++count;
-    }
-    if (count == 0) continue;
-    mb /= static_cast<double>(count);
-    ma /= static_cast<double>(count);
-    double vb = 0.0, va = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
-      if (std::isnan(r[k][a])) continue;
-      const double db = before(k) - mb, da = r[k][a] - ma;
-      vb += db * db;
-      va += da * da;
-    }
-    est.std_before_rad[a] = std::sqrt(vb / static_cast<double>(count));
-    est.std_after_rad[a] = std::sqrt(va / static_cast<double>(count));
+    if (last.count[a] == 0.0) continue;
+    mean_before[a] = last.sum_before[a] / last.count[a];
+    mean_after[a] = last.sum_r[a] / last.count[a];
   }
   // The scores g_k = J_k^T W r_k at the final r_hat and weights, one vector per component (the
-  // form the truncation lags read).
+  // form the truncation lags read), and the spreads' sums of squares about the means, per chunk.
   std::vector<double> score_c[3] = {std::vector<double>(n), std::vector<double>(n), std::vector<double>(n)};
   const auto score = [&score_c](std::size_t k) { return Eigen::Vector3d(score_c[0][k], score_c[1][k], score_c[2][k]); };
-  detail::parallel_ranges(n, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
-      const Eigen::Matrix3d j = angle_jacobian(r_hat * epochs[k].r_g());
-      Eigen::Vector3d g = Eigen::Vector3d::Zero();
-      for (int a = 0; a < 3; ++a) {
-        if (std::isnan(r[k][a]) || weight[a] == 0.0) continue;
-        g += weight[a] * j.row(a).transpose() * r[k][a];
+  std::vector<Eigen::Vector3d> var_before(chunks, Eigen::Vector3d::Zero()), var_after(chunks, Eigen::Vector3d::Zero());
+  detail::parallel_ranges(chunks, [&](std::size_t begin, std::size_t end) {
+    Eigen::Matrix3d j;
+    for (std::size_t c = begin; c < end; ++c) {
+      for (std::size_t k = c * kChunk; k < std::min(n, (c + 1) * kChunk); ++k) {
+        const Eigen::Vector3d r = linearised(k, j);
+        Eigen::Vector3d g = Eigen::Vector3d::Zero();
+        for (int a = 0; a < 3; ++a) {
+          if (std::isnan(r[a])) continue;
+          const double db = before(k, a) - mean_before[a], da = r[a] - mean_after[a];
+          var_before[c][a] += db * db;
+          var_after[c][a] += da * da;
+          if (weight[a] != 0.0) g += weight[a] * j.row(a).transpose() * r[a];
+        }
+        for (int s = 0; s < 3; ++s) score_c[s][k] = g[s];
       }
-      for (int c = 0; c < 3; ++c) score_c[c][k] = g[c];
     }
-  });
-  std::vector<Eigen::Vector3d>().swap(r);
+  }, 1);
   std::vector<Epoch>().swap(epochs);
+  Eigen::Vector3d vb = Eigen::Vector3d::Zero(), va = Eigen::Vector3d::Zero();
+  for (std::size_t c = 0; c < chunks; ++c) {
+    vb += var_before[c];
+    va += var_after[c];
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (last.count[a] == 0.0) continue;
+    est.std_before_rad[a] = std::sqrt(vb[a] / last.count[a]);
+    est.std_after_rad[a] = std::sqrt(va[a] / last.count[a]);
+  }
 
   // 3. HAC sandwich.
   // The three components' truncation lags, one thread each where there are threads.

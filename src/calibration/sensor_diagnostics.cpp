@@ -84,11 +84,17 @@ SensorDiagnostics diagnose_sensor(const GnssSeries& series, SampleStore sensor,
 
   AlignOptions corrected = configured;
   if (out.latency.ok) corrected.latency_s += out.latency.estimate_s;
-  // The misalignment needs the sensor at the epochs alone, not the differences; the samples are
-  // not needed after that.
-  const std::vector<std::optional<AlignedSample>> at_corrected = aligned_at(series.time, sensor, corrected);
-  sensor = SampleStore();
-  out.misalignment = estimate_misalignment(series.attitude, at_corrected, grid.index);
+  // The misalignment needs the sensor at the epochs alone, not the differences: aligned as it
+  // asks, walking the samples once; after the last epoch they are not needed (the window reads
+  // nothing more).
+  SampleWindow window(sensor);
+  AlignmentCursor cursor(window, corrected);
+  out.misalignment = estimate_misalignment(series.attitude, [&](std::size_t k) {
+    const std::optional<AlignedSample> a = cursor.at(series.time[k]);
+    window.release_before(cursor.first_needed());
+    if (k + 1 == series.size()) sensor = SampleStore();
+    return a;
+  }, grid.index);
   return out;
 }
 

@@ -104,7 +104,7 @@ calibration::AlignOptions align_options(const io::SensorSection& options) {
 
 void complete_comparison(TrialRun& run, calibration::SampleStore samples,
                          calibration::Alignment alignment, const calibration::SurveyPropagation* propagation,
-                         std::span<const std::optional<double>> speed, const io::SensorSection& options,
+                         std::vector<double> speed, const io::SensorSection& options,
                          const io::SoundingsSection& soundings) {
   const calibration::GnssSeries& series = run.solved.series;
   calibration::ComparisonAccumulator acc({arcsec_to_rad(options.nominal_heading_arcsec),
@@ -134,8 +134,9 @@ void complete_comparison(TrialRun& run, calibration::SampleStore samples,
   run.sensor_lines.rejected.merge(alignment.samples_skipped);
   run.sensor_lines.unchecked = run.sensor.unchecked;
 
-  // The bins and the diagnostics are independent: the bins on a second thread.
-  std::future<calibration::ErrorBins> bins = std::async(std::launch::async, [&] {
+  // The bins and the diagnostics are independent: the bins on a second thread, with the speeds,
+  // which nothing else needs.
+  std::future<calibration::ErrorBins> bins = std::async(std::launch::async, [&run, &series, speed = std::move(speed)] {
     return calibration::bin_errors(run.differences(), series, speed, {},
                                    speed.empty() ? std::string()
                                                  : "antenna 1 positions (" + run.attitude.positions.front().source +
@@ -189,12 +190,12 @@ TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::Se
                                                  run.attitude.geometry.survey_sigma_m, std::nullopt};
   }
   const io::PositionQuality speed_quality = survey_error ? survey_error->solve.min_quality : io::PositionQuality::floating;
-  const std::vector<std::optional<double>> speed =
+  std::vector<double> speed =
       run.attitude.positions.empty()
-          ? std::vector<std::optional<double>>()
+          ? std::vector<double>()
           : vessel_speed_mps(run.attitude.positions.front(), solved_times,
                              survey_error ? survey_error->max_time_offset_s : 0.005, speed_quality);
-  detail::complete_comparison(run, std::move(angles), std::move(alignment), propagation ? &*propagation : nullptr, speed, options,
+  detail::complete_comparison(run, std::move(angles), std::move(alignment), propagation ? &*propagation : nullptr, std::move(speed), options,
                               soundings);
   return run;
 }

@@ -44,13 +44,14 @@ Eigen::Vector2d track_point(const io::PositionRecord& r);
 calibration::AlignOptions align_options(const io::SensorSection& options);
 
 /// The rest of a field check once run.attitude, run.solved and run.sensor are set and the sensor
-/// (on GPST, `samples`) is aligned to the solved epochs: Tables 2 and 3, the accounting, the diagnostics
-/// (`propagation` may be nullptr), the bins with `speed` (per solved epoch, or empty) and the
-/// soundings. The alignment's samples are released once compared, before the diagnostics, and
-/// `samples` by the diagnostics (diagnose_sensor).
+/// (on GPST, `samples`) is aligned to the solved epochs: Tables 2 and 3, the accounting, the
+/// diagnostics (`propagation` may be nullptr), the bins with `speed` (per solved epoch, m/s, NaN
+/// where unknown, or empty; released when the bins are done) and the soundings. The alignment's
+/// samples are released once compared, before the diagnostics, and `samples` by the diagnostics
+/// (diagnose_sensor).
 void complete_comparison(TrialRun& run, calibration::SampleStore samples,
                          calibration::Alignment alignment, const calibration::SurveyPropagation* propagation,
-                         std::span<const std::optional<double>> speed, const io::SensorSection& options,
+                         std::vector<double> speed, const io::SensorSection& options,
                          const io::SoundingsSection& soundings);
 
 }  // namespace attcal::trial::detail

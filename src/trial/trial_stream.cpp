@@ -288,9 +288,9 @@ class StreamedRun {
     sensor_.reset();
 
     out.solved = std::move(solved_);
-    std::vector<std::optional<double>> solved_speed;
+    std::vector<double> solved_speed;
     {
-      const std::vector<std::optional<double>> speed = speed_->finish();
+      const std::vector<double> speed = speed_->finish();
       speed_.reset();
       solved_speed.reserve(out.solved.size());
       for (const std::size_t number : out.solved.number) solved_speed.push_back(speed[number - 1]);
@@ -298,7 +298,7 @@ class StreamedRun {
     const calibration::SurveyPropagation propagation{{}, out.attitude.geometry.survey_sigma_m, std::move(mean_)};
     try {
       // Its inputs read, the run's one source of an InputError is the spilled samples.
-      detail::complete_comparison(out, std::move(samples_), std::move(alignment), &propagation, solved_speed,
+      detail::complete_comparison(out, std::move(samples_), std::move(alignment), &propagation, std::move(solved_speed),
                                   *survey_.sensor, survey_.soundings);
     } catch (const InputError&) {
       throw SpillFailed{std::current_exception()};

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "attcal/geodesy/geodetic.hpp"
 
@@ -38,14 +39,14 @@ void VesselSpeed::resolve(bool last) {
         const Record& prev = record(n - 1);
         const Record& here = record(n);
         const Record& next = record(n + 1);
-        c.found = true;
-        c.step_before_s = seconds_between(here.time, prev.time);
-        c.step_after_s = seconds_between(next.time, here.time);
-        if (c.step_before_s > 0.0 && c.step_after_s > 0.0) {
+        const double step_before_s = seconds_between(here.time, prev.time);
+        const double step_after_s = seconds_between(next.time, here.time);
+        if (step_before_s > 0.0 && step_after_s > 0.0) {
           const double dt = seconds_between(next.time, prev.time);
           const geodesy::Geodetic g = geodesy::geodetic_from_ecef(here.ecef_m);
           const Eigen::Vector3d v_enu = geodesy::enu_from_ecef(g.lat_rad, g.lon_rad) * (next.ecef_m - prev.ecef_m) / dt;
           c.speed_mps = v_enu.head<2>().norm();
+          c.widest_step_s = std::max(step_before_s, step_after_s);
         }
       }
     } else if (!last) {
@@ -61,26 +62,22 @@ void VesselSpeed::resolve(bool last) {
   }
 }
 
-std::vector<std::optional<double>> VesselSpeed::finish() {
+std::vector<double> VesselSpeed::finish() {
   resolve(true);
-  std::vector<std::optional<double>> out(candidates_.size());
+  std::vector<double> out(candidates_.size(), std::numeric_limits<double>::quiet_NaN());
   if (records_ < 3) return out;
-  std::vector<double> spacing = spacing_s_;
+  std::vector<double>& spacing = spacing_s_;  // the streams have ended: its order is not needed again
   std::nth_element(spacing.begin(), spacing.begin() + static_cast<std::ptrdiff_t>(spacing.size() / 2), spacing.end());
   const double max_step = 1.5 * spacing[spacing.size() / 2];
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
     const Candidate& c = candidates_[i];
-    if (!c.found || !(c.step_before_s > 0.0) || c.step_before_s > max_step || !(c.step_after_s > 0.0) ||
-        c.step_after_s > max_step) {
-      continue;
-    }
-    out[i] = c.speed_mps;
+    if (c.widest_step_s <= max_step) out[i] = c.speed_mps;  // NaN stays NaN
   }
   return out;
 }
 
-std::vector<std::optional<double>> vessel_speed_mps(const io::PositionLog& antenna1, std::span<const Time> epochs,
-                                                    double max_time_offset_s, io::PositionQuality min_quality) {
+std::vector<double> vessel_speed_mps(const io::PositionLog& antenna1, std::span<const Time> epochs,
+                                     double max_time_offset_s, io::PositionQuality min_quality) {
   // Antenna 1's usable records in time order.
   std::vector<const io::PositionRecord*> r;
   for (const io::PositionRecord& p : antenna1.records) {

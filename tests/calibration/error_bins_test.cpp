@@ -65,7 +65,7 @@ TEST(ErrorBins, SpeedBinsCentredOnWholeKnotsShowALinearError) {
   const Synthetic s = synthetic(
       n, [](double) { return 90.0; }, [](double) { return 0.0; },
       [n](double t) { return Eigen::Vector3d(0.01 * (4.6 + 3.8 * t / static_cast<double>(n)), 0.0, 0.0); });
-  std::vector<std::optional<double>> speed;
+  std::vector<double> speed;
   for (std::size_t i = 0; i < n; ++i) speed.push_back((4.6 + 3.8 * static_cast<double>(i) / static_cast<double>(n)) * 1852.0 / 3600.0);
   const ErrorBins b = bin_errors(s.differences(), s.series, speed, {}, "test");
   ASSERT_EQ(b.speed.bins.size(), 4u);  // centres 5, 6, 7, 8 kn: [4.5, 5.5) holds 4.6 .. 5.5

@@ -148,7 +148,7 @@ TEST(SampleStore, TheReAlignmentsOfASpilledStoreAreThoseInMemory) {
     series.time.emplace_back(ns, TimeScale::gpst);
     series.attitude.push_back({0.5, 0.01, -0.02});
   }
-  series.time.emplace_back(30'000'000 * 4000, TimeScale::gpst);  // back in time
+  series.time.emplace_back(std::int64_t{30'000'000} * 4000, TimeScale::gpst);  // back in time
   series.attitude.push_back({0.5, 0.01, -0.02});
   for (const double latency_s : {0.0, 0.0123, -1.7}) {
     const AlignOptions options{0.2, latency_s};

@@ -49,16 +49,16 @@ std::vector<Time> epochs_of(const io::PositionLog& log) {
 TEST(VesselSpeed, AStraightTrackComesBackAtItsSpeed) {
   const io::PositionLog log = track(1000);
   const std::vector<Time> epochs = epochs_of(log);
-  const std::vector<std::optional<double>> v = vessel_speed_mps(log, epochs, 0.005, io::PositionQuality::fixed);
+  const std::vector<double> v = vessel_speed_mps(log, epochs, 0.005, io::PositionQuality::fixed);
   ASSERT_EQ(v.size(), epochs.size());
-  EXPECT_FALSE(v.front());  // no record before the first
-  EXPECT_FALSE(v.back());   // nor after the last
+  EXPECT_TRUE(std::isnan(v.front()));  // no record before the first
+  EXPECT_TRUE(std::isnan(v.back()));   // nor after the last
   for (std::size_t i = 1; i + 1 < v.size(); ++i) {
-    ASSERT_TRUE(v[i]) << i;
+    ASSERT_FALSE(std::isnan(v[i])) << i;
     // Over 100 m the ENU frame at each record turns by 1.6e-5 rad from the track's: the horizontal
     // speed differs from 5 m/s by 5 (1 - cos) ~ 1e-9 m/s; 1e-6 covers the rounding of the ECEF
     // coordinates (1e-9 m over 0.2 s) too.
-    EXPECT_NEAR(*v[i], kSpeedMps, 1e-6) << i;
+    EXPECT_NEAR(v[i], kSpeedMps, 1e-6) << i;
   }
 }
 
@@ -67,13 +67,13 @@ TEST(VesselSpeed, NoSpeedNextToAGapOrAwayFromTheRecords) {
   std::vector<Time> epochs = epochs_of(log);
   const Time off = epochs[20].plus_seconds(0.05);  // between two records, 50 ms from each
   epochs.insert(epochs.begin() + 21, off);
-  const std::vector<std::optional<double>> v = vessel_speed_mps(log, epochs, 0.005, io::PositionQuality::fixed);
+  const std::vector<double> v = vessel_speed_mps(log, epochs, 0.005, io::PositionQuality::fixed);
   // From epoch 22 on, epoch i is at record i - 1, and record 100 is missing.
-  EXPECT_FALSE(v[21]);   // 50 ms from the nearest record
-  EXPECT_TRUE(v[99]);    // record 98
-  EXPECT_FALSE(v[100]);  // record 99: its next neighbour is 0.2 s away, beyond 1.5 median spacings
-  EXPECT_FALSE(v[101]);  // record 101, whose previous neighbour is 0.2 s away
-  EXPECT_TRUE(v[102]);   // record 102
+  EXPECT_TRUE(std::isnan(v[21]));   // 50 ms from the nearest record
+  EXPECT_FALSE(std::isnan(v[99]));   // record 98
+  EXPECT_TRUE(std::isnan(v[100]));  // record 99: its next neighbour is 0.2 s away, beyond 1.5 median spacings
+  EXPECT_TRUE(std::isnan(v[101]));  // record 101, whose previous neighbour is 0.2 s away
+  EXPECT_FALSE(std::isnan(v[102]));  // record 102
 }
 
 TEST(VesselSpeed, StreamedInTimeOrderGivesTheWholeLogsSpeeds) {
@@ -82,7 +82,7 @@ TEST(VesselSpeed, StreamedInTimeOrderGivesTheWholeLogsSpeeds) {
   log.records[30].quality = io::PositionQuality::floating;
   std::vector<Time> epochs = epochs_of(log);
   epochs.insert(epochs.begin() + 41, epochs[40].plus_seconds(0.03));
-  const std::vector<std::optional<double>> whole = vessel_speed_mps(log, epochs, 0.005, io::PositionQuality::fixed);
+  const std::vector<double> whole = vessel_speed_mps(log, epochs, 0.005, io::PositionQuality::fixed);
 
   VesselSpeed streamed(0.005);
   std::size_t e = 0;
@@ -92,16 +92,16 @@ TEST(VesselSpeed, StreamedInTimeOrderGivesTheWholeLogsSpeeds) {
     if (r.quality == io::PositionQuality::fixed) streamed.add_record(r.time, r.ecef_m);
   }
   while (e < epochs.size()) streamed.add_epoch(epochs[e++]);
-  const std::vector<std::optional<double>> v = streamed.finish();
+  const std::vector<double> v = streamed.finish();
   ASSERT_EQ(v.size(), whole.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
-    ASSERT_EQ(v[i].has_value(), whole[i].has_value()) << i;
-    if (v[i]) {
-      EXPECT_EQ(*v[i], *whole[i]) << i;
+    ASSERT_EQ(std::isnan(v[i]), std::isnan(whole[i])) << i;
+    if (!std::isnan(v[i])) {
+      EXPECT_EQ(v[i], whole[i]) << i;
     }
   }
-  EXPECT_FALSE(v[29]);  // the float record's neighbours
-  EXPECT_FALSE(v[41]);  // 30 ms from any record
+  EXPECT_TRUE(std::isnan(v[29]));  // the float record's neighbours
+  EXPECT_TRUE(std::isnan(v[41]));  // 30 ms from any record
 }
 
 }  // namespace

@@ -91,11 +91,11 @@ struct ErrorBins {
 
 /// Bins the differences. `differences`: the compared epochs, in time order, their times among
 /// the series' times (on the series' scale); `series`: the solved GNSS epochs (for the turn
-/// rate); `speed_mps`: per epoch of the series, antenna 1's speed over ground (m/s), nullopt
+/// rate); `speed_mps`: per epoch of the series, antenna 1's speed over ground (m/s), NaN
 /// where unknown (an empty span: no speed at all). Throws std::invalid_argument for a width
 /// that is not positive, or a heading width that does not divide 360.
 ErrorBins bin_errors(const Differences& differences, const GnssSeries& series,
-                     std::span<const std::optional<double>> speed_mps, const ErrorBinOptions& options = {},
+                     std::span<const double> speed_mps, const ErrorBinOptions& options = {},
                      std::string speed_source = {});
 
 /// The statistics of values (radians) on grid indices `index` (strictly increasing), as one

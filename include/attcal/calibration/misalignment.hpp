@@ -45,6 +45,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <span>
@@ -75,9 +76,18 @@ struct MisalignmentEstimate {
   Eigen::Vector3d std_after_rad = Eigen::Vector3d::Constant(kNaN);
 };
 
+/// The sensor aligned to epoch k of a series (nullopt: not compared), asked once per epoch in
+/// increasing k: a re-alignment can walk its samples forward instead of keeping a result per
+/// epoch.
+using SensorAtEpoch = std::function<std::optional<AlignedSample>(std::size_t k)>;
+
 /// Estimates R_mis from epochs k: GNSS attitude gnss[k] (marine, radians), the sensor aligned to
-/// it sensor[k] (nullopt: not compared) and the epoch's grid index (autocorrelation.hpp,
-/// strictly increasing). Needs pitch and roll from the sensor; at least 10 compared epochs.
+/// it sensor_at(k) and the epoch's grid index (autocorrelation.hpp, strictly increasing). Needs
+/// pitch and roll from the sensor; at least 10 compared epochs. Keeps 72 bytes per epoch used
+/// while it iterates.
+MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttitude> gnss, const SensorAtEpoch& sensor_at,
+                                           std::span<const std::int64_t> grid_index);
+/// The same with the sensor at every epoch given, sensor[k].
 MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttitude> gnss,
                                            std::span<const std::optional<AlignedSample>> sensor,
                                            std::span<const std::int64_t> grid_index);

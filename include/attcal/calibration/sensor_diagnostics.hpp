@@ -61,9 +61,9 @@ struct SensorDiagnostics {
 };
 
 /// Runs the three diagnostics. sensor: stamps on the series' scale, in stamp order, released
-/// once the last re-alignment is done (before the misalignment's iterations, the longest step,
-/// so that a trial's largest vectors are not held at once); configured: the survey's latency_s
-/// and max_gap_s; survey: nullptr when the propagation is not known.
+/// once the last re-alignment has walked them (before the misalignment's iterations, the longest
+/// step, so that a trial's largest vectors are not held at once); configured: the survey's
+/// latency_s and max_gap_s; survey: nullptr when the propagation is not known.
 SensorDiagnostics diagnose_sensor(const GnssSeries& series, SampleStore sensor,
                                   const AlignOptions& configured, const SurveyPropagation* survey);
 

@@ -7,14 +7,14 @@
 /// ENU frame at the record's own position. The position files carry no velocity columns (RTKLIB
 /// .pos velocities are optional and not read), so the positions are differentiated. Position
 /// noise sigma (per horizontal axis, white) gives a speed noise of sigma sqrt(2) / (2 spacing)
-/// per axis: 7 mm/s (0.014 kn) for 1 cm at 1 Hz. No speed (nullopt) where the record, or a
+/// per axis: 7 mm/s (0.014 kn) for 1 cm at 1 Hz. No speed (NaN) where the record, or a
 /// neighbour within 1.5 median spacings of the records, is missing or worse than the quality
 /// asked for.
 
 #include <Eigen/Core>
 #include <cstddef>
 #include <deque>
-#include <optional>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -36,18 +36,19 @@ class VesselSpeed {
   void add_record(const Time& time, const Eigen::Vector3d& ecef_m);
   /// The next epoch (GPST, increasing times).
   void add_epoch(const Time& time);
-  /// Ends both streams: per epoch, in the order added, its speed in m/s or nullopt.
-  std::vector<std::optional<double>> finish();
+  /// Ends both streams: per epoch, in the order added, its speed in m/s or NaN.
+  std::vector<double> finish();
 
  private:
   struct Record {
     Time time;
     Eigen::Vector3d ecef_m;
   };
+  // An epoch's speed before the median spacing is known: NaN without a record near the epoch
+  // with a neighbour each side at a positive step, else the speed and the wider of the steps.
   struct Candidate {
-    double speed_mps = 0.0;
-    double step_before_s = 0.0, step_after_s = 0.0;  // to the neighbours
-    bool found = false;  // a record near the epoch with a neighbour each side
+    double speed_mps = std::numeric_limits<double>::quiet_NaN();
+    double widest_step_s = 0.0;
   };
 
   const Record& record(std::size_t k) const { return window_[k - window_first_]; }
@@ -65,8 +66,8 @@ class VesselSpeed {
 };
 
 /// The speed at each of `epochs` (GPST, increasing) from the records of `antenna1` at
-/// `min_quality` or better, in time order.
-std::vector<std::optional<double>> vessel_speed_mps(const io::PositionLog& antenna1, std::span<const Time> epochs,
-                                                    double max_time_offset_s, io::PositionQuality min_quality);
+/// `min_quality` or better, in time order: m/s, NaN where unknown.
+std::vector<double> vessel_speed_mps(const io::PositionLog& antenna1, std::span<const Time> epochs,
+                                     double max_time_offset_s, io::PositionQuality min_quality);
 
 }  // namespace attcal::trial
