@@ -166,18 +166,26 @@ void geyer(LagSum& g, double g0, std::size_t max_lag, double& tau_int, std::size
 }  // namespace
 
 TimeGrid time_grid(std::span<const Time> times) {
+  return time_grid(times.size(), [times](std::size_t i) { return times[i].ns(); });
+}
+
+TimeGrid time_grid(std::size_t n, const std::function<std::int64_t(std::size_t)>& ns) {
   TimeGrid g;
-  if (times.empty()) return g;
-  g.index.assign(times.size(), 0);
-  if (times.size() < 2) return g;
-  std::vector<std::int64_t> steps;
-  for (std::size_t i = 1; i < times.size(); ++i) steps.push_back(times[i].ns() - times[i - 1].ns());
-  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
-  const std::int64_t dt_ns = steps[steps.size() / 2];
+  if (n == 0) return g;
+  g.index.assign(n, 0);
+  if (n < 2) return g;
+  // The steps, in the index's room until their median is known (one vector of n, not two).
+  std::vector<std::int64_t>& steps = g.index;
+  for (std::size_t i = 1; i < n; ++i) steps[i - 1] = ns(i) - ns(i - 1);
+  const auto median = steps.begin() + static_cast<std::ptrdiff_t>((n - 1) / 2);
+  std::nth_element(steps.begin(), median, steps.begin() + static_cast<std::ptrdiff_t>(n - 1));
+  const std::int64_t dt_ns = *median;
+  std::fill(g.index.begin(), g.index.end(), 0);
   if (dt_ns <= 0) return g;
   g.spacing_s = static_cast<double>(dt_ns) * 1e-9;
-  for (std::size_t i = 0; i < times.size(); ++i) {
-    const double steps_from_start = static_cast<double>(times[i].ns() - times[0].ns()) / static_cast<double>(dt_ns);
+  const std::int64_t first = ns(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double steps_from_start = static_cast<double>(ns(i) - first) / static_cast<double>(dt_ns);
     g.index[i] = std::llround(steps_from_start);
   }
   return g;

@@ -122,13 +122,7 @@ ErrorBins bin_errors(const Differences& differences, const GnssSeries& series,
   // The series epoch of each difference (both in time order), for the rate and the speed; each
   // variable's values formed and binned in turn.
   const std::size_t n = differences.size();
-  std::vector<std::int64_t> grid_index;
-  {
-    std::vector<Time> times;
-    times.reserve(n);
-    for (const EpochDifference& d : differences) times.push_back(d.time);
-    grid_index = time_grid(times).index;
-  }
+  const std::vector<std::int64_t> grid_index = time_grid(n, [&differences](std::size_t i) { return differences.time(i).ns(); }).index;
   auto of_difference = [&](auto value) {
     std::vector<double> v(n);
     for (std::size_t i = 0; i < n; ++i) v[i] = value(differences[i]);

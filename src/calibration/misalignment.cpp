@@ -90,32 +90,35 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     std::size_t k;
     Eigen::Matrix3d r_g() const { return q_g.toRotationMatrix(); }
   };
-  std::vector<Epoch> epochs;
+  // The epochs used, in blocks of kChunk, the passes' chunks (256 KiB each: pieces the allocator
+  // can place in what earlier steps of a trial have freed, where one vector of them all, the
+  // largest here, would want new memory).
+  std::vector<std::vector<Epoch>> blocks;
   std::vector<std::int64_t> index;
-  epochs.reserve(gnss.size());  // at most one per epoch: the largest vector here, never grown by doubling
-  index.reserve(gnss.size());
+  index.reserve(gnss.size());  // at most one per epoch: never grown by doubling
+  std::size_t n = 0;
   for (std::size_t k = 0; k < gnss.size(); ++k) {
     const std::optional<AlignedSample> a = sensor_at(k);
     if (!a || std::isnan(a->pitch_rad) || std::isnan(a->roll_rad)) continue;
-    epochs.push_back({attitude::quaternion_ll_to_bf(attitude::to_paper(gnss[k])), {a->heading_rad, a->pitch_rad, a->roll_rad}, k});
+    if (n++ % kChunk == 0) blocks.emplace_back().reserve(kChunk);
+    blocks.back().push_back({attitude::quaternion_ll_to_bf(attitude::to_paper(gnss[k])), {a->heading_rad, a->pitch_rad, a->roll_rad}, k});
     index.push_back(grid_index[k]);
   }
-  if (epochs.size() < epochs.capacity() / 2) {  // a sensor that covers little of the series
-    epochs.shrink_to_fit();
-    index.shrink_to_fit();
-  }
-  est.epochs = epochs.size();
-  if (epochs.size() < kMinEpochs) {
+  const auto epoch = [&blocks](std::size_t i) -> const Epoch& { return blocks[i / kChunk][i % kChunk]; };
+  est.epochs = n;
+  if (n < kMinEpochs) {
     est.why = "fewer than 10 epochs with the sensor's pitch and roll";
     return est;
   }
 
   // 1. Chordal mean projected onto SO(3).
   Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
-  for (const Epoch& e : epochs) {
-    attitude::MarineAttitude s = e.sensor;
-    if (std::isnan(s.heading_rad)) s.heading_rad = gnss[e.k].heading_rad;
-    sum += attitude::rotation_ll_to_bf(attitude::to_paper(s)) * e.r_g().transpose();
+  for (const std::vector<Epoch>& block : blocks) {
+    for (const Epoch& e : block) {
+      attitude::MarineAttitude s = e.sensor;
+      if (std::isnan(s.heading_rad)) s.heading_rad = gnss[e.k].heading_rad;
+      sum += attitude::rotation_ll_to_bf(attitude::to_paper(s)) * e.r_g().transpose();
+    }
   }
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(sum, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d fix = Eigen::Matrix3d::Identity();
@@ -123,18 +126,17 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   Eigen::Matrix3d r_hat = svd.matrixU() * fix * svd.matrixV().transpose();
 
   // 2. Gauss-Newton on so(3), per-angle weights from the residuals.
-  const std::size_t n = epochs.size();
   // Epoch k's Jacobian and residuals at r_hat (NaN where the sensor lacks the angle), formed
   // where they are used, never kept.
   const auto linearised = [&](std::size_t k, Eigen::Matrix3d& j) {
-    const Eigen::Matrix3d m = r_hat * epochs[k].r_g();
+    const Eigen::Matrix3d m = r_hat * epoch(k).r_g();
     j = angle_jacobian(m);
-    return residual(epochs[k].sensor, attitude::to_marine(attitude::paper_angles_from_rotation(m)));
+    return residual(epoch(k).sensor, attitude::to_marine(attitude::paper_angles_from_rotation(m)));
   };
   // The sensor - GNSS difference of angle a at epoch k, before the rotation.
   const auto before = [&](std::size_t k, int a) {
-    const attitude::MarineAttitude& g = gnss[epochs[k].k];
-    const attitude::MarineAttitude& s = epochs[k].sensor;
+    const attitude::MarineAttitude& g = gnss[epoch(k).k];
+    const attitude::MarineAttitude& s = epoch(k).sensor;
     return a == 0 ? wrap_pi(s.heading_rad - g.heading_rad) : a == 1 ? s.pitch_rad - g.pitch_rad : s.roll_rad - g.roll_rad;
   };
   // What one pass at r_hat gives: per angle a the unweighted normal-equation sums over the epochs
@@ -242,7 +244,7 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
       }
     }
   }, 1);
-  std::vector<Epoch>().swap(epochs);
+  std::vector<std::vector<Epoch>>().swap(blocks);
   Eigen::Vector3d vb = Eigen::Vector3d::Zero(), va = Eigen::Vector3d::Zero();
   for (std::size_t c = 0; c < chunks; ++c) {
     vb += var_before[c];

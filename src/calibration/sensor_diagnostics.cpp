@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "attcal/calibration/sensor_diagnostics.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -12,40 +14,78 @@
 namespace attcal::calibration {
 namespace {
 
-// Systematic standard deviation of angle a's mean difference (SensitivityMean::systematic_sd).
-double systematic_sd(const SurveyPropagation& survey, std::span<const Eigen::Vector3d> difference, int a) {
-  if (survey.mean) return survey.mean->systematic_sd(a, survey.sigma_m);
-  SensitivityMean mean;
-  const Eigen::MatrixXd unknown;
-  for (std::size_t k = 0; k < difference.size(); ++k) {
-    mean.add(k < survey.sensitivity.size() ? survey.sensitivity[k] : unknown, difference[k]);
+// The differences sensor - GNSS at the configured latency, one column per angle (heading,
+// pitch, roll; radians, NaN where absent or not aligned): aligned_differences' values, in the
+// form the truncation lags read.
+struct DifferenceColumns {
+  std::vector<double> angle[3];
+  Eigen::Vector3d at(std::size_t k) const { return {angle[0][k], angle[1][k], angle[2][k]}; }
+};
+
+DifferenceColumns differences_at(const GnssSeries& series, const SampleStore& sensor, const AlignOptions& options) {
+  DifferenceColumns d;
+  for (std::vector<double>& c : d.angle) c.assign(series.size(), std::numeric_limits<double>::quiet_NaN());
+  SampleWindow window(sensor);
+  AlignmentCursor cursor(window, options);
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    if (const std::optional<AlignedSample> s = cursor.at(series.time[k])) {
+      const Eigen::Vector3d e = attitude_difference(*s, series.attitude[k]);
+      for (int a = 0; a < 3; ++a) d.angle[a][k] = e[a];
+    }
+    window.release_before(cursor.first_needed());
   }
-  return mean.systematic_sd(a, survey.sigma_m);
+  return d;
 }
 
-// The correction uncertainty of each angle from the differences at the configured latency;
-// `has_systematic` says whether the systematic part was propagated for every angle.
-CorrectionUncertainty uncertainty_at(const GnssSeries& series, std::span<const Eigen::Vector3d> at_configured,
-                                     std::span<const std::int64_t> grid_index, const SurveyPropagation* survey,
-                                     bool& has_systematic) {
+// Systematic standard deviation of each angle's mean difference (SensitivityMean::systematic_sd).
+Eigen::Vector3d systematic_sd(const SurveyPropagation& survey, const DifferenceColumns& difference) {
+  Eigen::Vector3d sd;
+  if (survey.mean) {
+    for (int a = 0; a < 3; ++a) sd[a] = survey.mean->systematic_sd(a, survey.sigma_m);
+    return sd;
+  }
+  SensitivityMean mean;
+  const Eigen::MatrixXd unknown;
+  const std::size_t n = difference.angle[0].size();
+  for (std::size_t k = 0; k < n; ++k) mean.add(k < survey.sensitivity.size() ? survey.sensitivity[k] : unknown, difference.at(k));
+  for (int a = 0; a < 3; ++a) sd[a] = mean.systematic_sd(a, survey.sigma_m);
+  return sd;
+}
+
+// The correction uncertainty of each angle from the differences at the configured latency (its
+// columns consumed); `has_systematic` says whether the systematic part was propagated for every
+// angle.
+CorrectionUncertainty uncertainty_at(DifferenceColumns at_configured, std::span<const std::int64_t> grid_index,
+                                     const SurveyPropagation* survey, bool& has_systematic) {
   CorrectionUncertainty out;
   AngleUncertainty* rows[3] = {&out.heading, &out.pitch, &out.roll};
-  // The three angles are independent: one thread each where there are threads.
+  const Eigen::Vector3d sys = survey ? systematic_sd(*survey, at_configured) : Eigen::Vector3d::Constant(AngleUncertainty::kNaN);
+  // The three angles are independent: one thread each where there are threads. An angle present
+  // at every epoch is read in place; otherwise its values move to the front of its column, with
+  // their grid indices beside them.
   bool systematic_known[3] = {true, true, true};
   detail::parallel_ranges(3, [&](std::size_t begin, std::size_t end) {
     for (int a = static_cast<int>(begin); a < static_cast<int>(end); ++a) {
-      std::vector<double> d;
-      std::vector<std::int64_t> index;
-      d.reserve(series.size());  // at most one per epoch: never grown by doubling
-      index.reserve(series.size());
-      for (std::size_t k = 0; k < series.size(); ++k) {
-        if (std::isnan(at_configured[k][a])) continue;
-        d.push_back(at_configured[k][a]);
-        index.push_back(grid_index[k]);
+      std::vector<double>& d = at_configured.angle[a];
+      std::span<const std::int64_t> index = grid_index;
+      std::vector<std::int64_t> present;
+      if (std::any_of(d.begin(), d.end(), [](double v) { return std::isnan(v); })) {
+        std::size_t kept = 0;
+        for (std::size_t k = 0; k < d.size(); ++k) {
+          if (!std::isnan(d[k])) ++kept;
+        }
+        present.reserve(kept);
+        for (std::size_t k = 0; k < d.size(); ++k) {
+          if (std::isnan(d[k])) continue;
+          d[present.size()] = d[k];
+          present.push_back(grid_index[k]);
+        }
+        d.resize(kept);
+        index = present;
       }
-      const double sys = survey ? systematic_sd(*survey, at_configured, a) : AngleUncertainty::kNaN;
-      systematic_known[a] = !(survey && std::isnan(sys) && !d.empty());
-      *rows[a] = correction_uncertainty(d, index, sys);
+      systematic_known[a] = !(survey && std::isnan(sys[a]) && !d.empty());
+      *rows[a] = correction_uncertainty(d, index, sys[a]);
+      std::vector<double>().swap(d);
     }
   }, 1);
   has_systematic = survey != nullptr;
@@ -74,14 +114,14 @@ double SensitivityMean::systematic_sd(int a, double sigma_m) const {
   return sigma_m * (sum_[a] / static_cast<double>(n_[a])).norm();
 }
 
-SensorDiagnostics diagnose_sensor(const GnssSeries& series, SampleStore sensor,
-                                  const AlignOptions& configured, const SurveyPropagation* survey) {
+SensorDiagnostics diagnose_sensor(const GnssSeries& series, SampleStore sensor, const AlignOptions& configured,
+                                  const SurveyPropagation* survey, const std::function<void()>& before_misalignment) {
   SensorDiagnostics out;
   out.latency = estimate_latency(series, sensor, configured);
   const TimeGrid grid = time_grid(series.time);  // after the latency, which forms its own
-  out.uncertainty = uncertainty_at(series, aligned_differences(series, sensor, configured), grid.index, survey,
-                                   out.has_systematic);
+  out.uncertainty = uncertainty_at(differences_at(series, sensor, configured), grid.index, survey, out.has_systematic);
 
+  if (before_misalignment) before_misalignment();
   AlignOptions corrected = configured;
   if (out.latency.ok) corrected.latency_s += out.latency.estimate_s;
   // The misalignment needs the sensor at the epochs alone, not the differences: aligned as it

@@ -142,8 +142,9 @@ void complete_comparison(TrialRun& run, calibration::SampleStore samples,
                                                  : "antenna 1 positions (" + run.attitude.positions.front().source +
                                                        "), central differences, horizontal in ENU");
   });
-  run.diagnostics = calibration::diagnose_sensor(series, std::move(samples), align_options(options), propagation);
-  run.bins = bins.get();
+  // The bins end before the misalignment begins: its vectors and theirs are the largest of the step.
+  run.diagnostics = calibration::diagnose_sensor(series, std::move(samples), align_options(options), propagation,
+                                                 [&] { run.bins = bins.get(); });
   calibration::SoundingGeometry geometry;
   geometry.depth_m = soundings.depth_m;
   geometry.beam_angle_rad = deg_to_rad(soundings.beam_angle_deg);

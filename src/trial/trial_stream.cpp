@@ -395,6 +395,8 @@ class StreamedRun {
       if (with_sensor_) {
         solved_.reserve(room);
         attitude_.streamed->antenna1_lat_lon_deg.reserve(room);
+        aligner_->reserve(room);
+        speed_->reserve(room);
       }
     }
     for (std::size_t i = 0; i < b->epochs.size(); ++i) {

@@ -40,6 +40,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -54,6 +55,9 @@ struct TimeGrid {
   std::vector<std::int64_t> index;   ///< one per time
 };
 TimeGrid time_grid(std::span<const Time> times);
+/// The same for n times given by their nanoseconds on one scale, ns(i) = Time::ns() of time i:
+/// for times that are not kept in one array.
+TimeGrid time_grid(std::size_t n, const std::function<std::int64_t(std::size_t)>& ns);
 
 /// The autocorrelation rho_0..rho_max_lag (rho_0 = 1) of values x on grid indices `index`
 /// (strictly increasing), as defined above. NaN values are not allowed (filter first). With

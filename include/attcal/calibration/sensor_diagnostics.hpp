@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <span>
 #include <vector>
@@ -63,8 +64,11 @@ struct SensorDiagnostics {
 /// Runs the three diagnostics. sensor: stamps on the series' scale, in stamp order, released
 /// once the last re-alignment has walked them (before the misalignment's iterations, the longest
 /// step, so that a trial's largest vectors are not held at once); configured: the survey's
-/// latency_s and max_gap_s; survey: nullptr when the propagation is not known.
-SensorDiagnostics diagnose_sensor(const GnssSeries& series, SampleStore sensor,
-                                  const AlignOptions& configured, const SurveyPropagation* survey);
+/// latency_s and max_gap_s; survey: nullptr when the propagation is not known;
+/// before_misalignment (when given): called once the latency and the uncertainty are done, before
+/// the misalignment starts, where a caller running other work beside the diagnostics can wait for
+/// it, so that the two do not hold their largest vectors at once.
+SensorDiagnostics diagnose_sensor(const GnssSeries& series, SampleStore sensor, const AlignOptions& configured,
+                                  const SurveyPropagation* survey, const std::function<void()>& before_misalignment = {});
 
 }  // namespace attcal::calibration

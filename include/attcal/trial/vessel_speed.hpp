@@ -36,6 +36,11 @@ class VesselSpeed {
   void add_record(const Time& time, const Eigen::Vector3d& ecef_m);
   /// The next epoch (GPST, increasing times).
   void add_epoch(const Time& time);
+  /// Room for `epochs` epochs and as many records (no effect on the result).
+  void reserve(std::size_t epochs) {
+    candidates_.reserve(epochs);
+    spacing_s_.reserve(epochs);
+  }
   /// Ends both streams: per epoch, in the order added, its speed in m/s or NaN.
   std::vector<double> finish();
 
