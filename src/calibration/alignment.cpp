@@ -85,8 +85,8 @@ void SensorAligner::reject(std::size_t index, std::string_view reason) {
 
 std::size_t SensorAligner::add_epoch(const Time& epoch) {
   check_scale(epoch);
-  const std::size_t index = result_.at_epoch.size();
-  result_.at_epoch.emplace_back();
+  const std::size_t index = first_ + results_.size();
+  results_.emplace_back();
   if (latest_epoch_ && earlier(epoch, *latest_epoch_)) {
     reject(index, kEpochTimeNotIncreasing);
     return index;
@@ -103,18 +103,18 @@ std::size_t SensorAligner::add_epoch(const Time& epoch) {
 void SensorAligner::resolve(std::size_t index, const Time& t) {
   assert(latest_ && !earlier(latest_->time, t));
   if (t == latest_->time) {
-    result_.at_epoch[index] = take(*latest_);
+    results_[index - first_] = take(*latest_);
   } else if (earlier(t, *first_sample_time_)) {
     reject(index, kOutsideSensorSpan);
   } else if (!previous_ || earlier(t, previous_->time)) {
     throw std::invalid_argument("alignment: epoch " + format_iso(t) +
                                 " added after the sensor stream moved past it: add epochs earlier");
   } else if (t == previous_->time) {
-    result_.at_epoch[index] = take(*previous_);
+    results_[index - first_] = take(*previous_);
   } else if (gap_exceeds_limit(options_, previous_->time.ns(), latest_->time.ns())) {
     reject(index, kSensorGap);
   } else {
-    result_.at_epoch[index] = interpolate(*previous_, *latest_, t);
+    results_[index - first_] = interpolate(*previous_, *latest_, t);
   }
 }
 
@@ -134,9 +134,17 @@ void SensorAligner::push(const attitude::AttitudeSample& sample) {
   }
 }
 
+void SensorAligner::forget_settled() {
+  for (const std::size_t last = settled(); first_ < last; ++first_) results_.pop_front();
+}
+
 Alignment SensorAligner::finish() {
   for (const PendingEpoch& p : pending_) reject(p.index, kOutsideSensorSpan);
   pending_.clear();
+  result_.at_epoch.assign(results_.begin(), results_.end());
+  result_.first_epoch = first_;
+  results_.clear();
+  first_ = 0;
   scale_.reset();
   first_sample_time_.reset();
   previous_.reset();

@@ -102,25 +102,27 @@ calibration::AlignOptions align_options(const io::SensorSection& options) {
   return a;
 }
 
+EpochComparison::EpochComparison(const io::SensorSection& options)
+    : acc_({arcsec_to_rad(options.nominal_heading_arcsec), arcsec_to_rad(options.nominal_pitch_arcsec),
+            arcsec_to_rad(options.nominal_roll_arcsec)}) {}
+
+void EpochComparison::add(const SolvedEpochs& solved, std::size_t i,
+                          const std::optional<calibration::AlignedSample>& sensor) {
+  const Eigen::Vector3d& sd = solved.sd_rad[i];
+  acc_.add(solved.series.attitude[i], {sd[0], sd[1], sd[2]}, sensor);
+  if (sensor) compared_.push_back({i, *sensor});
+}
+
+void EpochComparison::finish_into(TrialRun& run) {
+  run.comparison = acc_.result();
+  run.compared = std::move(compared_);
+}
+
 void complete_comparison(TrialRun& run, calibration::SampleStore samples,
-                         calibration::Alignment alignment, const calibration::SurveyPropagation* propagation,
+                         const calibration::Alignment& alignment, const calibration::SurveyPropagation* propagation,
                          std::vector<double> speed, const io::SensorSection& options,
                          const io::SoundingsSection& soundings) {
   const calibration::GnssSeries& series = run.solved.series;
-  calibration::ComparisonAccumulator acc({arcsec_to_rad(options.nominal_heading_arcsec),
-                                          arcsec_to_rad(options.nominal_pitch_arcsec),
-                                          arcsec_to_rad(options.nominal_roll_arcsec)});
-  run.compared.reserve(static_cast<std::size_t>(std::count_if(alignment.at_epoch.begin(), alignment.at_epoch.end(),
-                                                               [](const auto& a) { return a.has_value(); })));
-  for (std::size_t i = 0; i < run.solved.size(); ++i) {
-    const Eigen::Vector3d& sd = run.solved.sd_rad[i];
-    acc.add(series.attitude[i], {sd[0], sd[1], sd[2]}, alignment.at_epoch[i]);
-    if (alignment.at_epoch[i]) run.compared.push_back({i, *alignment.at_epoch[i]});
-  }
-  run.comparison = acc.result();
-  // Compared: what follows needs the alignment's tallies alone.
-  std::vector<std::optional<calibration::AlignedSample>>().swap(alignment.at_epoch);
-
   run.epochs = epoch_account(run.attitude);
   run.epochs.compared = run.compared.size();
   // The alignment numbers the solved epochs; the accounting names GNSS epochs.
@@ -181,6 +183,15 @@ TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::Se
   }
   const std::vector<Time>& solved_times = run.solved.series.time;
   calibration::Alignment alignment = calibration::align(solved_times, samples, detail::align_options(options));
+  {
+    detail::EpochComparison comparison(options);
+    comparison.reserve(static_cast<std::size_t>(std::count_if(alignment.at_epoch.begin(), alignment.at_epoch.end(),
+                                                              [](const auto& a) { return a.has_value(); })));
+    for (std::size_t i = 0; i < run.solved.size(); ++i) comparison.add(run.solved, i, alignment.at_epoch[i]);
+    comparison.finish_into(run);
+    // Compared: what follows needs the alignment's tallies alone.
+    std::vector<std::optional<calibration::AlignedSample>>().swap(alignment.at_epoch);
+  }
   // What the diagnostics re-align, in the compact form a streamed run keeps.
   calibration::SampleStore angles = calibration::sensor_angles(samples);
   std::vector<attitude::AttitudeSample>().swap(samples);
@@ -196,7 +207,7 @@ TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::Se
           ? std::vector<double>()
           : vessel_speed_mps(run.attitude.positions.front(), solved_times,
                              survey_error ? survey_error->max_time_offset_s : 0.005, speed_quality);
-  detail::complete_comparison(run, std::move(angles), std::move(alignment), propagation ? &*propagation : nullptr, std::move(speed), options,
+  detail::complete_comparison(run, std::move(angles), alignment, propagation ? &*propagation : nullptr, std::move(speed), options,
                               soundings);
   return run;
 }

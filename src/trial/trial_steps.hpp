@@ -43,14 +43,33 @@ Eigen::Vector2d track_point(const io::PositionRecord& r);
 /// The alignment options of a survey's [sensor] section.
 calibration::AlignOptions align_options(const io::SensorSection& options);
 
-/// The rest of a field check once run.attitude, run.solved and run.sensor are set and the sensor
-/// (on GPST, `samples`) is aligned to the solved epochs: Tables 2 and 3, the accounting, the
-/// diagnostics (`propagation` may be nullptr), the bins with `speed` (per solved epoch, m/s, NaN
-/// where unknown, or empty; released when the bins are done) and the soundings. The alignment's
-/// samples are released once compared, before the diagnostics, and `samples` by the diagnostics
+/// Tables 2 and 3 formed a solved epoch at a time, in the solved epochs' order, as the alignment
+/// settles them, with the compared epochs kept (TrialRun::comparison, TrialRun::compared).
+class EpochComparison {
+ public:
+  /// The nominal accuracies of the survey's [sensor] section.
+  explicit EpochComparison(const io::SensorSection& options);
+  /// Room for `epochs` compared epochs (no effect on the result).
+  void reserve(std::size_t epochs) { compared_.reserve(epochs); }
+  /// Solved epoch i of `solved`, the next in order, and the sensor aligned to it (nullopt where
+  /// not aligned).
+  void add(const SolvedEpochs& solved, std::size_t i, const std::optional<calibration::AlignedSample>& sensor);
+  /// Moves the comparison and the compared epochs into `run`.
+  void finish_into(TrialRun& run);
+
+ private:
+  calibration::ComparisonAccumulator acc_;
+  std::vector<calibration::ComparedEpoch> compared_;
+};
+
+/// The rest of a field check once run.attitude, run.solved, run.sensor, run.comparison and
+/// run.compared are set (EpochComparison) and the sensor (on GPST, `samples`) is aligned to the
+/// solved epochs (`alignment`'s tallies): the accounting, the diagnostics (`propagation` may be
+/// nullptr), the bins with `speed` (per solved epoch, m/s, NaN where unknown, or empty; released
+/// when the bins are done) and the soundings; `samples` are released by the diagnostics
 /// (diagnose_sensor).
 void complete_comparison(TrialRun& run, calibration::SampleStore samples,
-                         calibration::Alignment alignment, const calibration::SurveyPropagation* propagation,
+                         const calibration::Alignment& alignment, const calibration::SurveyPropagation* propagation,
                          std::vector<double> speed, const io::SensorSection& options,
                          const io::SoundingsSection& soundings);
 

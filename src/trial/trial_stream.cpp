@@ -242,6 +242,7 @@ class StreamedRun {
     if (with_sensor_) {
       if (options_.spill_samples) spill_samples();
       aligner_.emplace(detail::align_options(*survey_.sensor));
+      comparison_.emplace(*survey_.sensor);
       latency_s_ = survey_.sensor->latency_s;
       attitude_.streamed.emplace();
       attitude_.streamed->spans.resize(survey_.antennas.size());
@@ -282,6 +283,8 @@ class StreamedRun {
     report_progress();
     calibration::Alignment alignment = aligner_->finish();
     settle(alignment);
+    comparison_->finish_into(out);
+    comparison_.reset();
     out.attitude = std::move(attitude_);
     out.sensor = std::move(sensor_->log().log);
     out.sensor_samples = sensor_->log().samples;
@@ -298,7 +301,7 @@ class StreamedRun {
     const calibration::SurveyPropagation propagation{{}, out.attitude.geometry.survey_sigma_m, std::move(mean_)};
     try {
       // Its inputs read, the run's one source of an InputError is the spilled samples.
-      detail::complete_comparison(out, std::move(samples_), std::move(alignment), &propagation, std::move(solved_speed),
+      detail::complete_comparison(out, std::move(samples_), alignment, &propagation, std::move(solved_speed),
                                   *survey_.sensor, survey_.soundings);
     } catch (const InputError&) {
       throw SpillFailed{std::current_exception()};
@@ -395,7 +398,7 @@ class StreamedRun {
       if (with_sensor_) {
         solved_.reserve(room);
         attitude_.streamed->antenna1_lat_lon_deg.reserve(room);
-        aligner_->reserve(room);
+        comparison_->reserve(room);
         speed_->reserve(room);
       }
     }
@@ -410,10 +413,10 @@ class StreamedRun {
           push_sample(*pending_sample_);
           pending_sample_ = nullptr;
         }
+        solved_.add(e, number);  // before its alignment can settle, which compares it
         const std::size_t index = aligner_->add_epoch(e.time);
         unsettled_.push_back({index, std::move(b->sensitivity[i]), e.attitude});
         settle_ready();
-        solved_.add(e, number);
         attitude_.streamed->antenna1_lat_lon_deg.push_back(b->antenna1_lat_lon_deg[i]);
       }
       if (options_.epochs) {
@@ -464,8 +467,10 @@ class StreamedRun {
     settle_ready();
   }
 
-  // The systematic part's mean sensitivity, epoch by epoch as the alignment settles them.
+  // Tables 2 and 3 and the systematic part's mean sensitivity, epoch by epoch as the alignment
+  // settles them; the aligner forgets them then.
   void settle_one(const Unsettled& u, const std::optional<calibration::AlignedSample>& aligned) {
+    comparison_->add(solved_, u.index, aligned);
     const Eigen::Vector3d d = aligned ? calibration::attitude_difference(*aligned, u.gnss)
                                       : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
     mean_.add(u.sensitivity, d);
@@ -475,9 +480,10 @@ class StreamedRun {
       settle_one(unsettled_.front(), aligner_->at(unsettled_.front().index));
       unsettled_.pop_front();
     }
+    aligner_->forget_settled();
   }
   void settle(const calibration::Alignment& alignment) {
-    for (const Unsettled& u : unsettled_) settle_one(u, alignment.at_epoch[u.index]);
+    for (const Unsettled& u : unsettled_) settle_one(u, alignment.at_epoch[u.index - alignment.first_epoch]);
     unsettled_.clear();
   }
 
@@ -511,6 +517,7 @@ class StreamedRun {
   std::unique_ptr<SensorReader> sensor_;
   const attitude::AttitudeSample* pending_sample_ = nullptr;
   std::optional<calibration::SensorAligner> aligner_;
+  std::optional<detail::EpochComparison> comparison_;
   calibration::SampleStore samples_;  // on GPST, for the diagnostics
   std::deque<Unsettled> unsettled_;
   calibration::SensitivityMean mean_;

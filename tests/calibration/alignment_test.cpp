@@ -378,6 +378,57 @@ TEST(SensorAligner, InterleavedFeedingGivesTheSameResultWithBoundedMemory) {
   EXPECT_EQ(streamed.epochs_unaligned.total(), after_last);
 }
 
+TEST(SensorAligner, ResultsReadAsTheySettleAndForgottenAreTheBatchResults) {
+  const Motion m{[](double s) { return deg_to_rad(30.0 * std::sin(s)); }, [](double s) { return deg_to_rad(std::sin(2 * s)); },
+                 [](double s) { return deg_to_rad(5.0 * std::cos(s)); }};
+  std::vector<AttitudeSample> sensor = sample(m, 30.0);
+  sensor.erase(sensor.begin() + 300, sensor.begin() + 340);  // a gap of 1.2 s: epochs in it are not aligned
+  std::vector<Time> gnss = epochs(-0.5, 30.5, 20.0);         // before and after the samples too
+  gnss.insert(gnss.begin() + 200, gnss[150]);                // back in time
+  const AlignOptions options{0.2, 0.0};
+  const Alignment batch = align(gnss, sensor, options);
+
+  SensorAligner aligner(options);
+  std::vector<std::optional<AlignedSample>> read;  // each epoch's result, read once it settled
+  std::size_t next_epoch = 0, most_kept = 0;
+  const auto read_settled = [&] {
+    while (read.size() < aligner.settled()) read.push_back(aligner.at(read.size()));
+    aligner.forget_settled();
+  };
+  for (const AttitudeSample& s : sensor) {
+    while (next_epoch < gnss.size() && !earlier(s.time, gnss[next_epoch])) {
+      aligner.add_epoch(gnss[next_epoch++]);
+      read_settled();
+    }
+    aligner.push(s);
+    read_settled();
+    most_kept = std::max(most_kept, next_epoch - read.size());
+  }
+  while (next_epoch < gnss.size()) aligner.add_epoch(gnss[next_epoch++]);
+  read_settled();
+  const Alignment rest = aligner.finish();
+  EXPECT_LE(most_kept, 1U) << "no more than the epoch in the current bracket waits";
+  ASSERT_EQ(rest.first_epoch, read.size());
+  read.insert(read.end(), rest.at_epoch.begin(), rest.at_epoch.end());
+
+  ASSERT_EQ(read.size(), batch.at_epoch.size());
+  std::size_t aligned = 0;
+  for (std::size_t i = 0; i < read.size(); ++i) {
+    ASSERT_EQ(read[i].has_value(), batch.at_epoch[i].has_value()) << i;
+    if (!read[i]) continue;
+    ++aligned;
+    EXPECT_EQ(read[i]->heading_rad, batch.at_epoch[i]->heading_rad) << i;
+    EXPECT_EQ(read[i]->pitch_rad, batch.at_epoch[i]->pitch_rad) << i;
+    EXPECT_EQ(read[i]->roll_rad, batch.at_epoch[i]->roll_rad) << i;
+  }
+  EXPECT_GT(aligned, 500U);
+  EXPECT_EQ(rest.epochs_unaligned.total(), batch.epochs_unaligned.total());
+  for (const std::string_view reason : {kSensorGap, kOutsideSensorSpan, kEpochTimeNotIncreasing}) {
+    EXPECT_GT(batch.epochs_unaligned.count(reason), 0U) << reason;
+    EXPECT_EQ(rest.epochs_unaligned.count(reason), batch.epochs_unaligned.count(reason)) << reason;
+  }
+}
+
 TEST(SensorAligner, AnEpochInTheCurrentBracketIsAlignedAtOnce) {
   SensorAligner aligner({});
   for (double s : {0.0, 0.1, 0.2, 0.3}) aligner.push(at(s, 10.0 * s));

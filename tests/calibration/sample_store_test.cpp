@@ -137,7 +137,7 @@ TEST(SampleStore, TheReAlignmentsOfASpilledStoreAreThoseInMemory) {
     if (i > 9000 && i < 9020) continue;  // a 0.6 s gap
     samples.push_back(s);
     if (i % 97 == 0) samples.push_back(s);
-    if (i % 211 == 0) samples.push_back(samples[samples.size() - 5]);
+    if (i > 0 && i % 211 == 0) samples.push_back(samples[samples.size() - 5]);  // an earlier sample again
   }
   const SampleStore memory(samples);
   SampleStore file = SampleStore::spilled_to(fresh_folder("realign"));

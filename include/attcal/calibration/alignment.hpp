@@ -84,8 +84,12 @@ struct AlignedSample {
 };
 
 struct Alignment {
-  /// One entry per GNSS epoch, in the order given; nullopt where the epoch was not aligned.
+  /// One entry per GNSS epoch, in the order given, from epoch first_epoch on; nullopt where the
+  /// epoch was not aligned.
   std::vector<std::optional<AlignedSample>> at_epoch;
+  /// The index of the epoch at_epoch[0] is: 0, but for a SensorAligner whose settled results were
+  /// forgotten (SensorAligner::forget_settled).
+  std::size_t first_epoch = 0;
   /// Epochs not aligned, by reason; examples are 1-based epoch numbers (index + 1).
   RejectionTally epochs_unaligned;
   /// Sensor samples skipped, by reason; examples are the samples' source lines.
@@ -106,8 +110,8 @@ class SensorAligner {
   /// Throws InputError when the options are invalid.
   explicit SensorAligner(const AlignOptions& options);
 
-  /// Registers the next GNSS epoch (time on the common scale) and returns its index in
-  /// Alignment::at_epoch. An epoch earlier than the previous one is counted under
+  /// Registers the next GNSS epoch (time on the common scale) and returns its index (0 for the
+  /// first epoch added, 1 for the next, ...). An epoch earlier than the previous one is counted under
   /// kEpochTimeNotIncreasing. Throws std::invalid_argument when the epoch is on another scale
   /// than what came before, or when the sensor stream has already moved past its bracket (the
   /// feeding order above was broken).
@@ -119,21 +123,23 @@ class SensorAligner {
   /// scale than what came before.
   void push(const attitude::AttitudeSample& sample);
 
-  /// Room for `epochs` epochs in the result (no effect on it).
-  void reserve(std::size_t epochs) { result_.at_epoch.reserve(epochs); }
-
   /// Epochs registered and still waiting for a later sensor sample.
   std::size_t pending() const { return pending_.size(); }
 
   /// Epochs are settled in the order added: every epoch with an index below this one has its
   /// final result in at() (a later sample changes nothing for it).
-  std::size_t settled() const { return pending_.empty() ? result_.at_epoch.size() : pending_.front().index; }
-  /// The result of a settled epoch (nullopt where not aligned; the reason is in finish()'s
-  /// epochs_unaligned).
-  const std::optional<AlignedSample>& at(std::size_t index) const { return result_.at_epoch[index]; }
+  std::size_t settled() const { return pending_.empty() ? first_ + results_.size() : pending_.front().index; }
+  /// The result of a settled epoch not forgotten (nullopt where not aligned; the reason is in
+  /// finish()'s epochs_unaligned).
+  const std::optional<AlignedSample>& at(std::size_t index) const { return results_[index - first_]; }
+  /// Forgets the results of the epochs settled so far (at() is then invalid for them), for a
+  /// caller that has read them: one that reads each epoch's result as it settles keeps the
+  /// aligner's memory to the epochs still pending, instead of a result per epoch.
+  void forget_settled();
 
   /// Ends the sensor stream: epochs still waiting lie after the last sample and are counted
-  /// under kOutsideSensorSpan. Returns the alignment and leaves the aligner empty.
+  /// under kOutsideSensorSpan. Returns the alignment, at_epoch from the first epoch not forgotten
+  /// (Alignment::first_epoch), and leaves the aligner empty.
   Alignment finish();
 
  private:
@@ -154,7 +160,9 @@ class SensorAligner {
   std::optional<attitude::AttitudeSample> latest_;    // later sample of the current bracket
   std::optional<Time> latest_epoch_;
   std::deque<PendingEpoch> pending_;
-  Alignment result_;
+  std::deque<std::optional<AlignedSample>> results_;  // of epochs first_, first_ + 1, ...
+  std::size_t first_ = 0;
+  Alignment result_;  // the tallies; at_epoch is formed by finish()
 };
 
 /// A forward walk over sensor samples in stamp order that aligns epochs one at a time by the
