@@ -141,8 +141,8 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   };
   // What one pass at r_hat gives: per angle a the unweighted normal-equation sums over the epochs
   // that have the angle, sum J_a^T J_a and sum J_a^T r_a (J_a row a of the epoch's Jacobian),
-  // with the count, the residuals' sum and sum of squares and the sum of the differences before
-  // the rotation. The weights are constants per angle, so H = sum_a w_a sum J_a^T J_a and
+  // with the count and the residuals' sum of squares; in the last pass (`spread`) also the sums
+  // of the residuals and of the differences before the rotation. The weights are constants per angle, so H = sum_a w_a sum J_a^T J_a and
   // g = sum_a w_a sum J_a^T r_a come after the pass, with w_a from that same pass's residuals.
   // Partial sums per chunk of kChunk epochs, added in order.
   struct Sums {
@@ -153,7 +153,7 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   };
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
   std::vector<Sums> part(chunks);
-  auto linearise = [&] {
+  auto linearise = [&](bool spread) {
     detail::parallel_ranges(chunks, [&](std::size_t begin, std::size_t end) {
       for (std::size_t c = begin; c < end; ++c) {
         Sums p;
@@ -166,6 +166,7 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
             p.jr[a] += j.row(a).transpose() * r[a];
             p.ss[a] += r[a] * r[a];
             p.count[a] += 1.0;
+            if (!spread) continue;
             p.sum_r[a] += r[a];
             p.sum_before[a] += before(k, a);
           }
@@ -200,7 +201,7 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     return g;
   };
   for (int it = 0; it < kMaxIterations; ++it) {
-    const Eigen::Vector3d g = weigh(linearise());
+    const Eigen::Vector3d g = weigh(linearise(false));
     const Eigen::FullPivLU<Eigen::Matrix3d> lu(h);
     if (!lu.isInvertible()) {
       est.why = "the rotation is not observable from these epochs (no heading and no motion?)";
@@ -211,7 +212,7 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     est.iterations = it + 1;
     if (delta.norm() < kTolerance) break;
   }
-  const Sums last = linearise();
+  const Sums last = linearise(true);
   weigh(last);
   std::vector<Sums>().swap(part);
   // The means of the explained spread (the population std about them, per angle, over the
