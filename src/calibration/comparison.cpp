@@ -38,17 +38,6 @@ ComparisonAccumulator::ComparisonAccumulator(const NominalAccuracy& nominal) : n
   }
 }
 
-EpochDifference epoch_difference(const Time& time, const attitude::MarineAttitude& gnss, const AlignedSample& sensor) {
-  EpochDifference e;
-  e.time = time;
-  e.gnss = gnss;
-  e.sensor = sensor;
-  e.heading_rad = wrap_pi(sensor.heading_rad - gnss.heading_rad);
-  e.pitch_rad = sensor.pitch_rad - gnss.pitch_rad;
-  e.roll_rad = sensor.roll_rad - gnss.roll_rad;
-  return e;
-}
-
 void ComparisonAccumulator::add(const attitude::MarineAttitude& gnss, const AttitudeSigma& sigma,
                                 const std::optional<AlignedSample>& sensor) {
   add_if_present(sigma_heading_, sigma.heading_rad);

@@ -31,9 +31,23 @@ BinnedVariable bin_variable(std::string name, std::string unit, double width, bo
   };
   // The differences of each bin, in order: counted per bin, then placed (a counting sort), one
   // index per difference with a value.
+  // A bin's entry in a map (made where new), the last one found kept: consecutive epochs mostly
+  // fall in the same bin.
+  const auto entries = [](std::map<long long, std::size_t>& m) {
+    return [&m, key = 0LL, entry = static_cast<std::size_t*>(nullptr)](long long k) mutable -> std::size_t& {
+      if (entry == nullptr || k != key) {
+        entry = &m[k];
+        key = k;
+      }
+      return *entry;
+    };
+  };
   std::map<long long, std::size_t> first;  // bin -> its count, then where its members begin
-  for (const double v : value) {
-    if (std::isfinite(v)) ++first[bin_of(v)];
+  {
+    auto count = entries(first);
+    for (const double v : value) {
+      if (std::isfinite(v)) ++count(bin_of(v));
+    }
   }
   std::size_t with_value = 0;
   for (auto& [k, count] : first) with_value += std::exchange(count, with_value);
@@ -41,8 +55,9 @@ BinnedVariable bin_variable(std::string name, std::string unit, double width, bo
   std::vector<std::size_t> members(with_value);
   {
     std::map<long long, std::size_t> next = first;
+    auto place = entries(next);
     for (std::size_t i = 0; i < value.size(); ++i) {
-      if (std::isfinite(value[i])) members[next[bin_of(value[i])]++] = i;
+      if (std::isfinite(value[i])) members[place(bin_of(value[i]))++] = i;
     }
   }
   for (auto at = first.begin(); at != first.end(); ++at) {
@@ -72,6 +87,8 @@ BinnedVariable bin_variable(std::string name, std::string unit, double width, bo
     for (int a = 0; a < 3; ++a) {
       std::vector<double> x;
       std::vector<std::int64_t> g;
+      x.reserve(idx.size());  // at most one per member: never grown by doubling
+      g.reserve(idx.size());
       for (std::size_t i : idx) {
         const double v = a == 0 ? d[i].heading_rad : a == 1 ? d[i].pitch_rad : d[i].roll_rad;
         if (!std::isfinite(v)) continue;

@@ -28,6 +28,7 @@
 #include "attcal/calibration/alignment.hpp"
 #include "attcal/calibration/gnss_series.hpp"
 #include "attcal/calibration/statistics.hpp"
+#include "attcal/core/angle.hpp"
 #include "attcal/time/time.hpp"
 
 namespace attcal::calibration {
@@ -83,8 +84,19 @@ struct EpochDifference {
 };
 
 /// The compared epoch at `time`: the differences sensor - GNSS formed by the rule above (NaN in
-/// either attitude carries through to that difference).
-EpochDifference epoch_difference(const Time& time, const attitude::MarineAttitude& gnss, const AlignedSample& sensor);
+/// either attitude carries through to that difference). Inline: a reader of one difference of
+/// many epochs (Differences) forms only that one.
+inline EpochDifference epoch_difference(const Time& time, const attitude::MarineAttitude& gnss,
+                                        const AlignedSample& sensor) {
+  EpochDifference e;
+  e.time = time;
+  e.gnss = gnss;
+  e.sensor = sensor;
+  e.heading_rad = wrap_pi(sensor.heading_rad - gnss.heading_rad);
+  e.pitch_rad = sensor.pitch_rad - gnss.pitch_rad;
+  e.roll_rad = sensor.roll_rad - gnss.roll_rad;
+  return e;
+}
 
 /// A compared epoch as a trial keeps it: its index in the GNSS series it was compared with, and
 /// the sensor aligned there. 32 bytes against EpochDifference's 88: the rest is the series'.
