@@ -34,6 +34,7 @@ attcal_test(calibration_test SOURCES calibration/alignment_test.cpp calibration/
 attcal_test(calibration_diagnostics_test SOURCES calibration/autocorrelation_test.cpp
             calibration/correction_uncertainty_test.cpp calibration/latency_test.cpp calibration/misalignment_test.cpp
             calibration/error_bins_test.cpp calibration/sounding_uncertainty_test.cpp
+            calibration/sensor_diagnostics_test.cpp
             LIBS attcal::calibration)
 attcal_test(io_test SOURCES io/nmea_sentence_test.cpp io/text_file_test.cpp io/survey_test.cpp io/survey_schema_test.cpp
             LIBS attcal::io)

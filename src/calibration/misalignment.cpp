@@ -142,9 +142,10 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   // What one pass at r_hat gives: per angle a the unweighted normal-equation sums over the epochs
   // that have the angle, sum J_a^T J_a and sum J_a^T r_a (J_a row a of the epoch's Jacobian),
   // with the count and the residuals' sum of squares; in the last pass (`spread`) also the sums
-  // of the residuals and of the differences before the rotation. The weights are constants per angle, so H = sum_a w_a sum J_a^T J_a and
-  // g = sum_a w_a sum J_a^T r_a come after the pass, with w_a from that same pass's residuals.
-  // Partial sums per chunk of kChunk epochs, added in order.
+  // of the residuals and of the differences before the rotation. The weights are constants per
+  // angle, so H = sum_a w_a sum J_a^T J_a and g = sum_a w_a sum J_a^T r_a come after the pass,
+  // with w_a from that same pass's residuals. Partial sums per chunk of kChunk epochs, added in
+  // order.
   struct Sums {
     Eigen::Matrix3d jj[3] = {Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero()};
     Eigen::Vector3d jr[3] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};

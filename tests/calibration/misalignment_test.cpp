@@ -9,8 +9,10 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <vector>
 
 #include "attcal/calibration/autocorrelation.hpp"
+#include "attcal/core/angle.hpp"
 #include "synthetic_motion.hpp"
 
 namespace attcal::calibration {
@@ -55,6 +57,48 @@ TEST(Misalignment, AHeadingMisalignmentMovesPitchAndRollWithTheMotionAndTheRotat
   EXPECT_GT(rad_to_arcsec(est.std_before_rad[1]), 100.0);
   EXPECT_LT(rad_to_arcsec(est.std_after_rad[1]), 50.0);
   EXPECT_LT(rad_to_arcsec(est.std_after_rad[2]), 50.0);
+}
+
+TEST(Misalignment, TheExplainedSpreadIsThePopulationStdOfTheDifferencesAndOfTheResiduals) {
+  // Over 5000 epochs (two of the estimator's chunks of 4096), each angle's spread formed here
+  // directly, in two passes, from the differences sensor - GNSS and from the residuals against the
+  // estimated rotation. Bound: the residuals here come from R(gnss) where the estimator uses the
+  // matrix of its unit quaternion, a few units in the last place of 1 (1e-15 rad) per residual,
+  // which moves a standard deviation by no more (it is 1-Lipschitz in the values' rms); 1e-14 rad
+  // covers it, with the two summation orders' n eps of each value.
+  const double duration_s = 1000.0;
+  const GnssSeries gnss = testing::gnss_series(duration_s, 0.2, arcsec_to_rad(20.0), 5);
+  SensorErrors e;
+  e.mounting = attitude::rotation_ll_to_bf(attitude::to_paper({deg_to_rad(1.0), deg_to_rad(-0.2), 0.0}));
+  e.noise_rad = {arcsec_to_rad(36.0), arcsec_to_rad(36.0), arcsec_to_rad(36.0)};
+  const auto sensor = aligned_at(gnss.time, sensor_angles(testing::sensor_log(duration_s, 0.03, e, 105)), AlignOptions{});
+  const MisalignmentEstimate est = estimate_misalignment(gnss.attitude, sensor, time_grid(gnss.time).index);
+  ASSERT_TRUE(est.ok) << est.why;
+  ASSERT_GT(est.epochs, 4096U);
+  const auto population_sd = [](const std::vector<double>& v) {
+    double mean = 0.0;
+    for (const double x : v) mean += x;
+    mean /= static_cast<double>(v.size());
+    double ss = 0.0;
+    for (const double x : v) ss += (x - mean) * (x - mean);
+    return std::sqrt(ss / static_cast<double>(v.size()));
+  };
+  for (int a = 0; a < 3; ++a) {
+    std::vector<double> before, after;
+    for (std::size_t k = 0; k < gnss.size(); ++k) {
+      if (!sensor[k] || std::isnan(sensor[k]->pitch_rad) || std::isnan(sensor[k]->roll_rad)) continue;
+      const AlignedSample& s = *sensor[k];
+      const attitude::MarineAttitude& g = gnss.attitude[k];
+      const attitude::MarineAttitude p = predicted_sensor(est.rotation, g);
+      before.push_back(a == 0 ? wrap_pi(s.heading_rad - g.heading_rad) : a == 1 ? s.pitch_rad - g.pitch_rad : s.roll_rad - g.roll_rad);
+      after.push_back(a == 0 ? wrap_pi(s.heading_rad - p.heading_rad) : a == 1 ? s.pitch_rad - p.pitch_rad : s.roll_rad - p.roll_rad);
+    }
+    ASSERT_EQ(before.size(), est.epochs);
+    EXPECT_NEAR(est.std_before_rad[a], population_sd(before), 1e-14) << a;
+    EXPECT_NEAR(est.std_after_rad[a], population_sd(after), 1e-14) << a;
+  }
+  // The heading misalignment couples roll into pitch: explained by the rotation.
+  EXPECT_GT(est.std_before_rad[1], 2.0 * est.std_after_rad[1]);
 }
 
 TEST(Misalignment, CovarianceMatchesTheScatterOverSeeds) {
