@@ -19,16 +19,6 @@
 namespace attcal::calibration {
 namespace {
 
-// Angle a of the differences at every epoch where it is present, with those epochs' grid indices.
-void present(const std::vector<Eigen::Vector3d>& d, std::span<const std::int64_t> grid, int a, std::vector<double>& x,
-             std::vector<std::int64_t>& index) {
-  for (std::size_t k = 0; k < d.size(); ++k) {
-    if (std::isnan(d[k][a])) continue;
-    x.push_back(d[k][a]);
-    index.push_back(grid[k]);
-  }
-}
-
 void expect_same(const AngleUncertainty& got, const AngleUncertainty& want) {
   // The same values through the same functions: equal bit for bit.
   EXPECT_EQ(got.samples.n, want.samples.n);
@@ -37,6 +27,26 @@ void expect_same(const AngleUncertainty& got, const AngleUncertainty& want) {
   EXPECT_EQ(got.correction_rad, want.correction_rad);
   EXPECT_EQ(got.random_rad, want.random_rad);
   EXPECT_EQ(got.ci95_low_rad, want.ci95_low_rad);
+}
+
+// Each angle's uncertainty in `got` against correction_uncertainty of that angle's differences
+// `d` at the epochs where it is present, with those epochs' grid indices; `missing[a]` epochs
+// lack angle a.
+void expect_from_present(const CorrectionUncertainty& got, const std::vector<Eigen::Vector3d>& d,
+                         std::span<const std::int64_t> grid, const std::size_t (&missing)[3]) {
+  const AngleUncertainty* rows[3] = {&got.heading, &got.pitch, &got.roll};
+  for (int a = 0; a < 3; ++a) {
+    SCOPED_TRACE(a);
+    std::vector<double> x;
+    std::vector<std::int64_t> index;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      if (std::isnan(d[k][a])) continue;
+      x.push_back(d[k][a]);
+      index.push_back(grid[k]);
+    }
+    ASSERT_EQ(x.size(), d.size() - missing[a]);
+    expect_same(*rows[a], correction_uncertainty(x, index, AngleUncertainty::kNaN));
+  }
 }
 
 TEST(SensorDiagnostics, EachAnglesUncertaintyIsFromTheEpochsThatHaveIt) {
@@ -61,15 +71,7 @@ TEST(SensorDiagnostics, EachAnglesUncertaintyIsFromTheEpochsThatHaveIt) {
   }
   EXPECT_GT(missing[1], 0U);
   EXPECT_GT(missing[0], missing[1]);
-  const AngleUncertainty* rows[3] = {&out.uncertainty.heading, &out.uncertainty.pitch, &out.uncertainty.roll};
-  for (int a = 0; a < 3; ++a) {
-    SCOPED_TRACE(a);
-    std::vector<double> x;
-    std::vector<std::int64_t> index;
-    present(d, grid, a, x, index);
-    ASSERT_EQ(x.size(), d.size() - missing[a]);
-    expect_same(*rows[a], correction_uncertainty(x, index, AngleUncertainty::kNaN));
-  }
+  expect_from_present(out.uncertainty, d, grid, missing);
   EXPECT_FALSE(out.has_systematic);
   // The misalignment walks the samples at the configured latency plus the estimated one.
   ASSERT_TRUE(out.latency.ok) << out.latency.why;
@@ -98,15 +100,8 @@ TEST(SensorDiagnostics, AnAnglePresentAtEveryEpochIsReadWhole) {
   const std::vector<Eigen::Vector3d> d = aligned_differences(gnss, sensor_angles(log), options);
   const std::vector<std::int64_t> grid = time_grid(gnss.time).index;
   for (const Eigen::Vector3d& v : d) ASSERT_FALSE(v.array().isNaN().any());
-  const AngleUncertainty* rows[3] = {&out.uncertainty.heading, &out.uncertainty.pitch, &out.uncertainty.roll};
-  for (int a = 0; a < 3; ++a) {
-    SCOPED_TRACE(a);
-    std::vector<double> x;
-    std::vector<std::int64_t> index;
-    present(d, grid, a, x, index);
-    ASSERT_EQ(x.size(), gnss.size());
-    expect_same(*rows[a], correction_uncertainty(x, index, AngleUncertainty::kNaN));
-  }
+  const std::size_t none[3] = {0, 0, 0};
+  expect_from_present(out.uncertainty, d, grid, none);
 }
 
 }  // namespace
