@@ -232,13 +232,9 @@ Alignment align(std::span<const Time> gnss_epochs, std::span<const attitude::Att
 
 std::vector<std::optional<AlignedSample>> aligned_at(std::span<const Time> gnss_epochs, const SampleStore& sensor,
                                                      const AlignOptions& options) {
-  SampleWindow window(sensor);
-  AlignmentCursor cursor(window, options);
+  SampleWalk walk(sensor, options);
   std::vector<std::optional<AlignedSample>> out(gnss_epochs.size());
-  for (std::size_t k = 0; k < gnss_epochs.size(); ++k) {
-    out[k] = cursor.at(gnss_epochs[k]);
-    window.release_before(cursor.first_needed());
-  }
+  for (std::size_t k = 0; k < gnss_epochs.size(); ++k) out[k] = walk.at(gnss_epochs[k]);
   return out;
 }
 

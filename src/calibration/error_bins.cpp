@@ -29,8 +29,6 @@ BinnedVariable bin_variable(std::string name, std::string unit, double width, bo
     const long long k = std::llround(v / width);
     return circular ? ((k % bins_per_turn) + bins_per_turn) % bins_per_turn : k;
   };
-  // The differences of each bin, in order: counted per bin, then placed (a counting sort), one
-  // index per difference with a value.
   // A bin's entry in a map (made where new), the last one found kept: consecutive epochs mostly
   // fall in the same bin.
   const auto entries = [](std::map<long long, std::size_t>& m) {
@@ -42,6 +40,8 @@ BinnedVariable bin_variable(std::string name, std::string unit, double width, bo
       return *entry;
     };
   };
+  // The differences of each bin, in order: counted per bin, then placed (a counting sort), one
+  // index per difference with a value.
   std::map<long long, std::size_t> first;  // bin -> its count, then where its members begin
   {
     auto count = entries(first);
@@ -151,9 +151,9 @@ ErrorBins bin_errors(const Differences& differences, const GnssSeries& series,
     std::vector<double> v(n, std::numeric_limits<double>::quiet_NaN());
     std::size_t j = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const EpochDifference& d = differences[i];
-      while (j < series.size() && seconds_between(series.time[j], d.time) < 0.0) ++j;
-      if (j < series.size() && series.time[j] == d.time) v[i] = value(j);
+      const Time& t = differences.time(i);
+      while (j < series.size() && seconds_between(series.time[j], t) < 0.0) ++j;
+      if (j < series.size() && series.time[j] == t) v[i] = value(j);
     }
     return v;
   };

@@ -17,12 +17,10 @@ Eigen::Vector3d attitude_difference(const AlignedSample& s, const attitude::Mari
 
 std::vector<Eigen::Vector3d> aligned_differences(const GnssSeries& series, const SampleStore& sensor,
                                                  const AlignOptions& options) {
-  SampleWindow window(sensor);
-  AlignmentCursor cursor(window, options);
+  SampleWalk walk(sensor, options);
   std::vector<Eigen::Vector3d> out(series.size(), Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
   for (std::size_t k = 0; k < series.size(); ++k) {
-    if (const std::optional<AlignedSample> s = cursor.at(series.time[k])) out[k] = attitude_difference(*s, series.attitude[k]);
-    window.release_before(cursor.first_needed());
+    if (const std::optional<AlignedSample> s = walk.at(series.time[k])) out[k] = attitude_difference(*s, series.attitude[k]);
   }
   return out;
 }

@@ -25,14 +25,12 @@ struct DifferenceColumns {
 DifferenceColumns differences_at(const GnssSeries& series, const SampleStore& sensor, const AlignOptions& options) {
   DifferenceColumns d;
   for (std::vector<double>& c : d.angle) c.assign(series.size(), std::numeric_limits<double>::quiet_NaN());
-  SampleWindow window(sensor);
-  AlignmentCursor cursor(window, options);
+  SampleWalk walk(sensor, options);
   for (std::size_t k = 0; k < series.size(); ++k) {
-    if (const std::optional<AlignedSample> s = cursor.at(series.time[k])) {
+    if (const std::optional<AlignedSample> s = walk.at(series.time[k])) {
       const Eigen::Vector3d e = attitude_difference(*s, series.attitude[k]);
       for (int a = 0; a < 3; ++a) d.angle[a][k] = e[a];
     }
-    window.release_before(cursor.first_needed());
   }
   return d;
 }
@@ -69,11 +67,9 @@ CorrectionUncertainty uncertainty_at(DifferenceColumns at_configured, std::span<
       std::vector<double>& d = at_configured.angle[a];
       std::span<const std::int64_t> index = grid_index;
       std::vector<std::int64_t> present;
-      if (std::any_of(d.begin(), d.end(), [](double v) { return std::isnan(v); })) {
-        std::size_t kept = 0;
-        for (std::size_t k = 0; k < d.size(); ++k) {
-          if (!std::isnan(d[k])) ++kept;
-        }
+      const auto kept =
+          static_cast<std::size_t>(std::count_if(d.begin(), d.end(), [](double v) { return !std::isnan(v); }));
+      if (kept < d.size()) {
         present.reserve(kept);
         for (std::size_t k = 0; k < d.size(); ++k) {
           if (std::isnan(d[k])) continue;
@@ -127,11 +123,9 @@ SensorDiagnostics diagnose_sensor(const GnssSeries& series, SampleStore sensor, 
   // The misalignment needs the sensor at the epochs alone, not the differences: aligned as it
   // asks, walking the samples once; after the last epoch they are not needed (the window reads
   // nothing more).
-  SampleWindow window(sensor);
-  AlignmentCursor cursor(window, corrected);
+  SampleWalk walk(sensor, corrected);
   out.misalignment = estimate_misalignment(series.attitude, [&](std::size_t k) {
-    const std::optional<AlignedSample> a = cursor.at(series.time[k]);
-    window.release_before(cursor.first_needed());
+    const std::optional<AlignedSample> a = walk.at(series.time[k]);
     if (k + 1 == series.size()) sensor = SampleStore();
     return a;
   }, grid.index);

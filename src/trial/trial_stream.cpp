@@ -312,9 +312,8 @@ class StreamedRun {
  private:
   // A solved epoch given to the aligner, until its alignment is final.
   struct Unsettled {
-    std::size_t index;  // in the aligner
+    std::size_t index;  // in the aligner and in solved_
     Eigen::MatrixXd sensitivity;
-    attitude::MarineAttitude gnss;
   };
 
   // The antennas' records merged by (time, antenna, file order) into epochs.
@@ -415,7 +414,7 @@ class StreamedRun {
         }
         solved_.add(e, number);  // before its alignment can settle, which compares it
         const std::size_t index = aligner_->add_epoch(e.time);
-        unsettled_.push_back({index, std::move(b->sensitivity[i]), e.attitude});
+        unsettled_.push_back({index, std::move(b->sensitivity[i])});
         settle_ready();
         attitude_.streamed->antenna1_lat_lon_deg.push_back(b->antenna1_lat_lon_deg[i]);
       }
@@ -471,7 +470,7 @@ class StreamedRun {
   // settles them; the aligner forgets them then.
   void settle_one(const Unsettled& u, const std::optional<calibration::AlignedSample>& aligned) {
     comparison_->add(solved_, u.index, aligned);
-    const Eigen::Vector3d d = aligned ? calibration::attitude_difference(*aligned, u.gnss)
+    const Eigen::Vector3d d = aligned ? calibration::attitude_difference(*aligned, solved_.series.attitude[u.index])
                                       : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
     mean_.add(u.sensitivity, d);
   }

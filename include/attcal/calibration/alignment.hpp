@@ -205,6 +205,27 @@ using AlignmentCursor = BasicAlignmentCursor<SampleWindow>;
 extern template class BasicAlignmentCursor<SampleWindow>;
 extern template class BasicAlignmentCursor<std::span<const attitude::AttitudeSample>>;
 
+/// A re-alignment of kept samples, one epoch at a time: an AlignmentCursor over a SampleWindow of
+/// its own, which lets go of the samples the cursor no longer needs. `sensor` must outlive it.
+class SampleWalk {
+ public:
+  /// Throws InputError when the options are invalid.
+  SampleWalk(const SampleStore& sensor, const AlignOptions& options) : window_(sensor), cursor_(window_, options) {}
+  SampleWalk(const SampleWalk&) = delete;
+  SampleWalk& operator=(const SampleWalk&) = delete;
+
+  /// AlignmentCursor::at; throws InputError when a spilled log cannot be read.
+  std::optional<AlignedSample> at(const Time& t) {
+    std::optional<AlignedSample> a = cursor_.at(t);
+    window_.release_before(cursor_.first_needed());
+    return a;
+  }
+
+ private:
+  SampleWindow window_;
+  AlignmentCursor cursor_;  // walks window_
+};
+
 /// The sensor's attitude at each GNSS epoch, walked with an AlignmentCursor: the result of a
 /// SensorAligner fed every epoch, then every sample.
 /// gnss_epochs in increasing time order, sensor in increasing stamp order (violations are
