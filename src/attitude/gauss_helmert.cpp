@@ -8,6 +8,7 @@
 
 #include "attcal/core/angle.hpp"
 #include "attcal/core/chi_square.hpp"
+#include "condition_equations.hpp"
 #include "fixed_epoch.hpp"
 #include "small_cholesky.hpp"
 #include "wahba.hpp"
@@ -32,34 +33,6 @@ double critical_value(double probability, int dof) {
   next = (next + 1) % cache.size();
   e = {probability, dof, chi_square_quantile(probability, dof)};
   return e.quantile;
-}
-
-/// Columns 0-2 of *aw: A at the adjusted l's (eq. 12); column 3: w = R l_obs - b_obs (eq. 14
-/// with Pope's correction, which for conditions linear in L reduces to the observed l and b).
-template <int K, typename AW>
-void fill_design(const RotationDerivatives& d, const Eigen::Matrix<double, 3, K>& ll_adjusted,
-                 const Eigen::Matrix<double, 3, K>& ll_obs, const Eigen::Matrix<double, 3, K>& bf_obs, AW* aw) {
-  for (Eigen::Index k = 0; k < ll_obs.cols(); ++k) {
-    const Eigen::Vector3d l = ll_adjusted.col(k);
-    auto rows = aw->template middleRows<3>(3 * k);
-    rows.col(0).noalias() = d.d_h * l;
-    rows.col(1).noalias() = d.d_p * l;
-    rows.col(2).noalias() = d.d_r * l;
-    rows.col(3).noalias() = d.r * ll_obs.col(k) - bf_obs.col(k);
-  }
-}
-
-/// Lower triangle of M = Rb C_l Rb^T + C_b, block by block: M_ij = R C_l,ij R^T + C_b,ij.
-template <typename Cov>
-void fill_m(const Eigen::Matrix3d& r, const Cov& cov_ll, const Cov& cov_bf, Cov* m) {
-  const Eigen::Index k = cov_ll.rows() / 3;
-  for (Eigen::Index i = 0; i < k; ++i) {
-    for (Eigen::Index j = 0; j <= i; ++j) {
-      const Eigen::Matrix3d rc = r * cov_ll.template block<3, 3>(3 * i, 3 * j);
-      m->template block<3, 3>(3 * i, 3 * j).noalias() = rc * r.transpose();
-      m->template block<3, 3>(3 * i, 3 * j) += cov_bf.template block<3, 3>(3 * i, 3 * j);
-    }
-  }
 }
 
 /// Data snooping (header: T_j = k^T E_j (E_j^T Q_k E_j)^-1 E_j^T k) over all antennas. The
@@ -127,8 +100,8 @@ GaussHelmertSolution adjust(const internal::FixedEpoch<K>& epoch, const GaussHel
   double previous_step = 0.0;
   for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
     const RotationDerivatives d = rotation_and_derivatives(PaperAngles::from_vector(x));
-    fill_design<K>(d, ll_adjusted, epoch.ll_m, epoch.bf_m, &aw);
-    fill_m(d.r, epoch.cov_ll_m2, epoch.cov_bf_m2, &m);
+    internal::fill_design<K>(d, ll_adjusted, epoch.ll_m, epoch.bf_m, &aw);
+    internal::fill_m(d.r, epoch.cov_ll_m2, epoch.cov_bf_m2, &m);
     if (!internal::cholesky_in_place(&m)) {
       s.rejection = Rejection::bad_covariance;  // C passed its check, so only rounding gets here
       return s;
@@ -247,7 +220,7 @@ ConditionLinearization linearize_conditions(const PaperAngles& angles, const Eig
   const Eigen::Index rows = 3 * ll_m.cols();
   const RotationDerivatives d = rotation_and_derivatives(angles);
   Eigen::Matrix<double, Eigen::Dynamic, 4> aw(rows, 4);
-  fill_design<Eigen::Dynamic>(d, ll_m, ll_m, bf_m, &aw);
+  internal::fill_design<Eigen::Dynamic>(d, ll_m, ll_m, bf_m, &aw);
   ConditionLinearization lin;
   lin.a = aw.leftCols<3>();
   lin.misclosure_m = aw.col(3);
@@ -261,7 +234,7 @@ Eigen::MatrixXd misclosure_covariance(const Eigen::Matrix3d& r, const Eigen::Mat
                                       const Eigen::MatrixXd& cov_bf_m2) {
   assert(cov_ll_m2.rows() == cov_bf_m2.rows() && cov_ll_m2.rows() % 3 == 0);
   Eigen::MatrixXd m(cov_ll_m2.rows(), cov_ll_m2.rows());
-  fill_m(r, cov_ll_m2, cov_bf_m2, &m);
+  internal::fill_m(r, cov_ll_m2, cov_bf_m2, &m);
   m.triangularView<Eigen::StrictlyUpper>() = m.transpose();
   return m;
 }

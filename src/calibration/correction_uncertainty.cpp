@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "attcal/calibration/correction_uncertainty.hpp"
 
-#include <Eigen/Cholesky>
 #include <cmath>
 
 #include "attcal/attitude/gauss_helmert.hpp"
@@ -48,33 +47,10 @@ AngleUncertainty correction_uncertainty(std::span<const double> d, std::span<con
   return u;
 }
 
-namespace {
-
-// J = N^-1 A^T M^-1 with the sizes fixed for K baselines (Eigen::Dynamic: any); M =
-// B C B^T as the adjustment forms it (misclosure_covariance), R read from B = [diag(R), -I].
-template <int K>
-Eigen::MatrixXd sensitivity(const attitude::EpochObservations& obs, const attitude::ConditionLinearization& lin) {
-  constexpr int kRows = K == Eigen::Dynamic ? Eigen::Dynamic : 3 * K;
-  const Eigen::Matrix<double, kRows, kRows> mm =
-      attitude::misclosure_covariance(lin.b.topLeftCorner<3, 3>(), obs.cov_ll_m2, obs.cov_bf_m2);
-  const Eigen::Matrix<double, kRows, 3> a = lin.a;
-  const Eigen::LLT<Eigen::Matrix<double, kRows, kRows>> llt(mm);
-  const Eigen::Matrix<double, kRows, 3> m_inv_a = llt.solve(a);  // M^-1 A
-  const Eigen::Matrix3d n = a.transpose() * m_inv_a;              // N
-  Eigen::MatrixXd j = n.ldlt().solve(m_inv_a.transpose());        // N^-1 A^T M^-1 (M symmetric)
-  j.row(0) *= -1.0;                                               // marine heading = -h
-  return j;
-}
-
-}  // namespace
-
 Eigen::MatrixXd survey_sensitivity(const attitude::EpochObservations& obs, const attitude::PaperAngles& angles) {
-  const attitude::ConditionLinearization lin = attitude::linearize_conditions(angles, obs.ll_m, obs.bf_m);
-  switch (obs.baselines()) {
-    case 2: return sensitivity<2>(obs, lin);
-    case 3: return sensitivity<3>(obs, lin);
-    default: return sensitivity<Eigen::Dynamic>(obs, lin);
-  }
+  Eigen::MatrixXd j = attitude::bf_sensitivity(obs, angles);
+  j.row(0) *= -1.0;  // marine heading = -h
+  return j;
 }
 
 }  // namespace attcal::calibration

@@ -72,7 +72,8 @@ Eigen::MatrixXd epoch_survey_sensitivity(const AdjustedObservations& adjusted, c
                                          std::size_t antennas) {
   const std::vector<std::size_t>& use = adjusted.antennas;
   if (!as_adjusted(use, e)) return {};
-  const Eigen::MatrixXd j = calibration::survey_sensitivity(adjusted.observations, attitude::to_paper(e.attitude));
+  Eigen::MatrixXd j = calibration::survey_sensitivity(adjusted.observations, attitude::to_paper(e.attitude));
+  if (use.size() == antennas) return j;  // every antenna, in order: the columns are those of j
   Eigen::MatrixXd full = Eigen::MatrixXd::Zero(3, static_cast<Eigen::Index>(3 * (antennas - 1)));
   for (std::size_t p = 1; p < use.size(); ++p) {
     full.middleCols(static_cast<Eigen::Index>(3 * (use[p] - 1)), 3) = j.middleCols(static_cast<Eigen::Index>(3 * (p - 1)), 3);

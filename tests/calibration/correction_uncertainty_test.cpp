@@ -68,36 +68,45 @@ TEST(CorrectionUncertainty, CombinesInQuadratureAndCentresTheInterval) {
 }
 
 TEST(SurveySensitivity, IsTheDerivativeOfTheAdjustedAttitudeByTheBfCoordinates) {
-  // Paper geometry, an attitude away from level, anisotropic correlated GNSS covariance.
+  // Paper geometry, an attitude away from level, anisotropic correlated GNSS covariance; three,
+  // four and six antennas (the adjustment's sizes fixed at compile time and a dynamic one).
   const attitude::PaperAngles truth{deg_to_rad(-30.0), deg_to_rad(3.0), deg_to_rad(-5.0)};
   const Eigen::Matrix3d r = attitude::rotation_ll_to_bf(truth);
-  attitude::EpochObservations obs;
-  obs.bf_m.resize(3, 3);
-  obs.bf_m << 0.1993, 15.0519, 14.8971, 14.3875, 0.1483, 14.2538, -0.0024, -0.1075, 0.8699;
-  obs.ll_m = r.transpose() * obs.bf_m;
-  Eigen::MatrixXd c1 = Eigen::MatrixXd::Zero(3, 3);
-  c1.diagonal() << 4e-6, 4e-6, 16e-6;
-  obs.cov_ll_m2 = Eigen::MatrixXd::Zero(9, 9);
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) obs.cov_ll_m2.block(3 * i, 3 * j, 3, 3) = c1;
-    obs.cov_ll_m2.block(3 * i, 3 * i, 3, 3) += c1 * (1.0 + i);
-  }
-  obs.cov_bf_m2 = Eigen::MatrixXd::Identity(9, 9) * 25e-6;
-  const attitude::GaussHelmertSolution base = attitude::solve_gauss_helmert(obs);
-  ASSERT_TRUE(base.ok());
-  const Eigen::MatrixXd j = survey_sensitivity(obs, base.angles);
-  const double step = 1e-5;  // m
-  for (int c = 0; c < 9; ++c) {
-    attitude::EpochObservations plus = obs, minus = obs;
-    plus.bf_m(c % 3, c / 3) += step;
-    minus.bf_m(c % 3, c / 3) -= step;
-    const Eigen::Vector3d xp = attitude::solve_gauss_helmert(plus).angles.vector();
-    const Eigen::Vector3d xm = attitude::solve_gauss_helmert(minus).angles.vector();
-    Eigen::Vector3d numeric = (xp - xm) / (2.0 * step);
-    numeric[0] *= -1.0;  // marine heading
-    // Central difference of a smooth function: error O(step^2), far below 1e-4 rad/m (~ 0.2"/cm).
-    EXPECT_LT((j.col(c) - numeric).norm(), 1e-4) << "column " << c << ": " << j.col(c).transpose() << " against "
-                                                  << numeric.transpose();
+  Eigen::Matrix3Xd bf_all(3, 5);
+  bf_all << 0.1993, 15.0519, 14.8971, 7.5, -3.0,  //
+      14.3875, 0.1483, 14.2538, 20.0, 6.0,        //
+      -0.0024, -0.1075, 0.8699, 1.5, -0.4;
+  for (const Eigen::Index baselines : {2, 3, 5}) {
+    attitude::EpochObservations obs;
+    obs.bf_m = bf_all.leftCols(baselines);
+    obs.ll_m = r.transpose() * obs.bf_m;
+    const Eigen::Index rows = 3 * baselines;
+    Eigen::MatrixXd c1 = Eigen::MatrixXd::Zero(3, 3);
+    c1.diagonal() << 4e-6, 4e-6, 16e-6;
+    obs.cov_ll_m2 = Eigen::MatrixXd::Zero(rows, rows);
+    for (Eigen::Index i = 0; i < baselines; ++i) {
+      for (Eigen::Index j = 0; j < baselines; ++j) obs.cov_ll_m2.block(3 * i, 3 * j, 3, 3) = c1;
+      obs.cov_ll_m2.block(3 * i, 3 * i, 3, 3) += c1 * (1.0 + static_cast<double>(i));
+    }
+    obs.cov_bf_m2 = Eigen::MatrixXd::Identity(rows, rows) * 25e-6;
+    const attitude::GaussHelmertSolution base = attitude::solve_gauss_helmert(obs);
+    ASSERT_TRUE(base.ok());
+    const Eigen::MatrixXd j = survey_sensitivity(obs, base.angles);
+    ASSERT_EQ(j.rows(), 3);
+    ASSERT_EQ(j.cols(), rows);
+    const double step = 1e-5;  // m
+    for (Eigen::Index c = 0; c < rows; ++c) {
+      attitude::EpochObservations plus = obs, minus = obs;
+      plus.bf_m(c % 3, c / 3) += step;
+      minus.bf_m(c % 3, c / 3) -= step;
+      const Eigen::Vector3d xp = attitude::solve_gauss_helmert(plus).angles.vector();
+      const Eigen::Vector3d xm = attitude::solve_gauss_helmert(minus).angles.vector();
+      Eigen::Vector3d numeric = (xp - xm) / (2.0 * step);
+      numeric[0] *= -1.0;  // marine heading
+      // Central difference of a smooth function: error O(step^2), far below 1e-4 rad/m (~ 0.2"/cm).
+      EXPECT_LT((j.col(c) - numeric).norm(), 1e-4) << baselines << " baselines, column " << c << ": "
+                                                    << j.col(c).transpose() << " against " << numeric.transpose();
+    }
   }
 }
 

@@ -168,6 +168,13 @@ struct GaussHelmertSolution {
 /// started from solve_closed_form. options must be valid (IsValid), a precondition.
 GaussHelmertSolution solve_gauss_helmert(const EpochObservations& obs, const GaussHelmertOptions& options = {});
 
+/// dx/db: how the adjusted angles (paper convention) move with the BF coordinates, to first order,
+/// J = N^-1 A^T M^-1 (eq. 19 with dw/db = -I), evaluated at `angles` and the observed l's
+/// (eq. 12, 16); rad/m, 3 x 3(n-1), columns in the stacking order of obs.bf_m. Meant for an epoch
+/// the adjustment solved (M positive definite); all NaN where M is not numerically positive
+/// definite.
+Eigen::MatrixXd bf_sensitivity(const EpochObservations& obs, const PaperAngles& angles);
+
 /// The condition equations linearised at (x, L) = (angles, ll_m, bf_m), as the adjustment
 /// evaluates them (eq. 11-14), for tests and diagnostics.
 struct ConditionLinearization {

@@ -72,7 +72,8 @@ AngleUncertainty correction_uncertainty(std::span<const double> differences, std
 double student_t_975(double nu);
 
 /// J = d(marine heading, pitch, roll) / d(b) for one epoch's observations at its adjusted
-/// attitude (paper angles), rad/m: 3 x 3(n-1), columns in the order of obs.bf_m's stacking.
+/// attitude (paper angles), rad/m: 3 x 3(n-1), columns in the order of obs.bf_m's stacking
+/// (attitude::bf_sensitivity, its heading row's sign turned to the marine convention).
 Eigen::MatrixXd survey_sensitivity(const attitude::EpochObservations& obs, const attitude::PaperAngles& angles);
 
 }  // namespace attcal::calibration
