@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The direct (TRIAD, eq. 3-7) and closed-form (Wahba, SVD) solutions: exact on noiseless data
+// The direct (TRIAD, eq. 3-7) and closed-form (Wahba) solutions: exact on noiseless data
 // at any attitude and for Table 1's surveyed coordinates, which put antenna 2 off the BF y axis.
 
 #include <gtest/gtest.h>
@@ -8,6 +8,8 @@
 #include <limits>
 #include <random>
 #include <vector>
+
+#include <Eigen/SVD>
 
 #include "attcal/attitude/closed_form.hpp"
 #include "attcal/attitude/direct_solution.hpp"
@@ -111,6 +113,44 @@ TEST(ClosedForm, IsAProperRotationForThreeCoplanarAntennas) {
     ASSERT_TRUE(s.ok());
     EXPECT_NEAR(s.r_ll_to_bf.determinant(), 1.0, 1e-12);
     EXPECT_LT((s.r_ll_to_bf * s.r_ll_to_bf.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+  }
+}
+
+// The rotation of Wahba's problem from the full SVD of the profile matrix (Markley 1988), with the
+// weights of closed_form.hpp: the reference for the solver's eigen-decomposition of B^T B.
+Eigen::Matrix3d wahba_by_svd(const EpochObservations& obs) {
+  Eigen::Matrix3d profile = Eigen::Matrix3d::Zero();
+  for (Eigen::Index k = 0; k < obs.baselines(); ++k) {
+    const double w = 3.0 / (obs.cov_ll_m2.block<3, 3>(3 * k, 3 * k).trace() + obs.cov_bf_m2.block<3, 3>(3 * k, 3 * k).trace());
+    profile += w * obs.bf_m.col(k) * obs.ll_m.col(k).transpose();
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(profile, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d u = svd.matrixU();
+  if (u.determinant() * svd.matrixV().determinant() < 0.0) u.col(2) = -u.col(2);
+  return u * svd.matrixV().transpose();
+}
+
+TEST(ClosedForm, AgreesWithTheSvdDownToTheGeometryLimitAndForEqualSingularValues) {
+  // Noisy data, so that B is not a scaled rotation. Arrays: Table 1's four antennas and a
+  // square one (s_1 = s_2, where any basis of the plane serves), solved from B^T B (bound 1e-11
+  // rad, five times the ~2e-12 its eigenvectors may lose at the threshold, wahba.hpp); a narrow
+  // one (width over length 2e-3, twice the geometry check's limit, so B's s_2 / s_1 ~ 4e-6),
+  // which goes to the SVD (bound 1e-12 rad, rounding).
+  std::mt19937 rng(23);
+  Eigen::Matrix3Xd narrow(3, 3), square(3, 3);
+  narrow << 0.0, 0.07, 0.0, 10.0, 20.0, 30.0, 0.0, 0.0, 0.08;
+  square << 10.0, 0.0, 10.0, 0.0, 10.0, 10.0, 0.0, 0.0, 0.0;
+  const std::pair<Eigen::Matrix3Xd, double> arrays[] = {{table1_bf(4), 1e-11}, {narrow, 1e-12}, {square, 1e-11}};
+  for (const auto& [bf, bound_rad] : arrays) {
+    for (int i = 0; i < 200; ++i) {
+      const PaperAngles a{0.031 * i - 3.0, 0.004 * i - 0.4, 0.3 - 0.003 * i};
+      EpochObservations obs = noiseless_epoch(a, bf, isotropic(9, 1e-3), isotropic(9, 1e-3));
+      obs.ll_m += testing::draw(rng, isotropic(9, 1e-3)).reshaped(3, 3);
+      const ClosedFormSolution s = solve_closed_form(obs);
+      ASSERT_TRUE(s.ok()) << to_string(s.rejection);
+      const Eigen::AngleAxisd between(s.r_ll_to_bf * wahba_by_svd(obs).transpose());
+      EXPECT_LT(between.angle(), bound_rad) << "attitude " << i;
+    }
   }
 }
 

@@ -7,7 +7,15 @@
 /// using vector observations and the singular value decomposition"):
 ///     B = sum_k w_k b_k l_k^T = U S V^T,   R = U diag(1, 1, det U det V) V^T,
 /// the determinant factor making R a proper rotation when B is rank 2 (three antennas, which are
-/// always coplanar) or the data are noisy.
+/// always coplanar) or the data are noisy. Where B is well conditioned the decomposition is
+/// read from the eigenvectors of B^T B = V S^2 V^T (Eigen's closed form for 3 x 3,
+/// SelfAdjointEigenSolver::computeDirect, a fraction of the Jacobi sweeps' cost): with v_1, v_2
+/// those of the two largest eigenvalues, u_i = B v_i / s_i (u_2 re-orthogonalised) and the third
+/// columns u_1 x u_2 and v_1 x v_2, R = U V^T is the rotation above, never using the smallest
+/// singular value, which is zero for three antennas. Its eigenvectors lose eps s_1^2 / s_2^2, so
+/// it serves only while s_2 / s_1 >= 1e-2 (wahba.hpp: within ~2e-12 rad of the SVD's R there);
+/// a narrower array, whose B has s_2 / s_1 down to the square of its width over its length, goes
+/// to the SVD.
 ///
 /// Weights. Baseline k's misclosure b_k - R l_k has covariance R C_l,kk R^T + C_b,kk, whose mean
 /// variance per coordinate is s_k^2 = (tr C_l,kk + tr C_b,kk) / 3 (the trace is invariant under
