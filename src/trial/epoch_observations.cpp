@@ -10,10 +10,11 @@ namespace attcal::trial {
 
 attitude::EpochObservations epoch_observations(std::span<const io::PositionRecord* const> records,
                                                std::span<const Eigen::Vector3d> bf_m, double survey_sigma_m,
-                                               io::BaselineCovariance model) {
+                                               io::BaselineCovariance model, geodesy::Geodetic* antenna1) {
   assert(records.size() == bf_m.size() && records.size() >= 1);
   const auto m = static_cast<Eigen::Index>(records.size() - 1);
   const geodesy::LocalLevelFrame ll(records[0]->ecef_m);
+  if (antenna1 != nullptr) *antenna1 = ll.origin_geodetic();
   const Eigen::Matrix3d c1 = ll.covariance_to_ll(records[0]->cov_ecef_m2);
 
   attitude::EpochObservations obs;
@@ -35,7 +36,8 @@ attitude::EpochObservations epoch_observations(std::span<const io::PositionRecor
 }
 
 attitude::EpochObservations epoch_observations(const GnssEpoch& epoch, std::span<const std::size_t> use,
-                                               const AntennaGeometry& geometry, io::BaselineCovariance model) {
+                                               const AntennaGeometry& geometry, io::BaselineCovariance model,
+                                               geodesy::Geodetic* antenna1) {
   assert(!use.empty() && use[0] == 0);
   std::vector<const io::PositionRecord*> records;
   std::vector<Eigen::Vector3d> bf;
@@ -43,10 +45,13 @@ attitude::EpochObservations epoch_observations(const GnssEpoch& epoch, std::span
     records.push_back(epoch.antenna[a]);
     bf.push_back(geometry.bf_m[a]);
   }
-  if (epoch.baseline_covariance_ecef_m2 == nullptr) return epoch_observations(records, bf, geometry.survey_sigma_m, model);
+  if (epoch.baseline_covariance_ecef_m2 == nullptr) {
+    return epoch_observations(records, bf, geometry.survey_sigma_m, model, antenna1);
+  }
 
   const auto m = static_cast<Eigen::Index>(use.size() - 1);
   const geodesy::LocalLevelFrame ll(records[0]->ecef_m);
+  if (antenna1 != nullptr) *antenna1 = ll.origin_geodetic();
   const Eigen::MatrixXd& c = *epoch.baseline_covariance_ecef_m2;
   attitude::EpochObservations obs;
   obs.ll_m.resize(3, m);

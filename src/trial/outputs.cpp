@@ -159,7 +159,7 @@ std::vector<report::TrackPoint> antenna1_track(const TrialRun& run) {
     const auto it = compared.find(r.time.ns());
     if (it == compared.end() || found[it->second]) continue;  // a duplicate in an epoch is not its record
     found[it->second] = true;
-    const Eigen::Vector2d p = detail::track_point(r);
+    const Eigen::Vector2d p = detail::track_point(geodesy::geodetic_from_ecef(r.ecef_m));
     points[it->second] = {p[0], p[1]};
   }
   return points;
@@ -179,10 +179,7 @@ report::DataSpan data_span(std::string what, std::string file, const Items& item
 
 namespace detail {
 
-Eigen::Vector2d track_point(const io::PositionRecord& r) {
-  const geodesy::Geodetic g = geodesy::geodetic_from_ecef(r.ecef_m);
-  return {rad_to_deg(g.lat_rad), rad_to_deg(g.lon_rad)};
-}
+Eigen::Vector2d track_point(const geodesy::Geodetic& g) { return {rad_to_deg(g.lat_rad), rad_to_deg(g.lon_rad)}; }
 
 }  // namespace detail
 

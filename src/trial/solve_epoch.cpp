@@ -36,7 +36,9 @@ attitude::EpochAttitude solve_epoch(const GnssEpoch& epoch, const AntennaGeometr
   while (true) {
     const int n = static_cast<int>(use.size());
     if (n < 3) return rejected(epoch, kTooFewAntennas, n);
-    attitude::EpochObservations observations = epoch_observations(epoch, use, geometry, options.covariance);
+    geodesy::Geodetic antenna1;
+    attitude::EpochObservations observations =
+        epoch_observations(epoch, use, geometry, options.covariance, adjusted != nullptr ? &antenna1 : nullptr);
     const attitude::GaussHelmertSolution s = attitude::solve_gauss_helmert(observations, options.adjustment);
     // A rejection names its reason; an adjustment that stopped without converging (maximum
     // iterations, a non-finite iterate) has rejection none, so it must not take that text ("ok").
@@ -63,7 +65,7 @@ attitude::EpochAttitude solve_epoch(const GnssEpoch& epoch, const AntennaGeometr
     out.global_test_passed = s.global_test.passed;
     out.antennas = n;
     out.excluded_antenna = excluded;
-    if (adjusted != nullptr) *adjusted = {std::move(observations), std::move(use)};
+    if (adjusted != nullptr) *adjusted = {std::move(observations), std::move(use), antenna1};
     return out;
   }
 }

@@ -36,9 +36,9 @@ Eigen::MatrixXd epoch_survey_sensitivity(const AdjustedObservations& adjusted, c
 Eigen::MatrixXd epoch_survey_sensitivity(const GnssEpoch& g, const attitude::EpochAttitude& e,
                                          const AntennaGeometry& geometry, const SolveOptions& solve);
 
-/// Antenna 1's record as report.html's track draws it (StreamedPositions::antenna1_lat_lon_deg): geodetic
-/// latitude and longitude, degrees.
-Eigen::Vector2d track_point(const io::PositionRecord& r);
+/// Antenna 1's geodetic position as report.html's track draws it
+/// (StreamedPositions::antenna1_lat_lon_deg): latitude and longitude, degrees.
+Eigen::Vector2d track_point(const geodesy::Geodetic& g);
 
 /// The alignment options of a survey's [sensor] section.
 calibration::AlignOptions align_options(const io::SensorSection& options);

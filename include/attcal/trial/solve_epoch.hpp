@@ -13,6 +13,7 @@
 #include "attcal/attitude/epoch_attitude.hpp"
 #include "attcal/attitude/gauss_helmert.hpp"
 #include "attcal/attitude/observations.hpp"
+#include "attcal/geodesy/geodetic.hpp"
 #include "attcal/io/survey.hpp"
 #include "attcal/trial/epoch_assembly.hpp"
 
@@ -42,10 +43,12 @@ inline constexpr std::string_view kNotConverged = "adjustment did not converge";
 inline constexpr std::string_view kAntenna1Outlier = "antenna 1 rejected by data snooping";
 
 /// What a solved epoch's final adjustment was given: its observations and the antennas they came
-/// from (indices into GnssEpoch::antenna, antenna 1 first), for the survey sensitivity.
+/// from (indices into GnssEpoch::antenna, antenna 1 first), for the survey sensitivity, and
+/// antenna 1's geodetic position (the LL frame's origin), for the track.
 struct AdjustedObservations {
   attitude::EpochObservations observations;
   std::vector<std::size_t> antennas;
+  geodesy::Geodetic antenna1;
 };
 
 /// The attitude of one epoch, or the reason it has none. When `adjusted` is given and the epoch
