@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <future>
 #include <memory>
+#include <optional>
 #include <unordered_map>
 #include <utility>
 
@@ -221,10 +222,25 @@ TrialRun stream_trial_into(const io::Survey& survey, const std::string& dir, Str
   OutputFile file(dir, "attitude.csv");
   report::AttitudeCsvWriter csv(file.sink());
   options.epochs = [&csv](const attitude::EpochAttitude& e) { csv.add(e); };
+  // comparison.csv on a thread of its own beside the diagnostics; the future is declared after
+  // the file, so that on an error it waits for the thread before the file is removed.
+  std::optional<OutputFile> comparison;
+  std::future<void> comparison_written;
+  options.compared = [&](const calibration::Differences& differences) {
+    comparison.emplace(dir, "comparison.csv");
+    comparison_written = std::async(std::launch::async, [&sink = comparison->sink(), differences] {
+      report::write_comparison_csv(differences, sink);
+    });
+  };
   TrialRun run = stream_trial(survey, options);
   if (run.attitude.epochs_handed_on) {
     csv.finish();
     file.commit();
+  }
+  if (comparison_written.valid()) {
+    comparison_written.get();
+    comparison->commit();
+    run.comparison_csv_written = true;
   }
   return run;
 }
@@ -233,20 +249,21 @@ void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const st
                          const report::ReportAssets& assets) {
   // summary.json first: it makes the folder the two threads then write into.
   write_output_file(dir, "summary.json", trial_summary(run, survey).dump(2) + "\n");
-  // Two threads: report.html (the longest to build) and report.md's figures on one,
-  // comparison.csv (about as long as report.html) and the rest on the other.
+  // Two threads: report.html (the longest to build) on one, the rest on the other.
   std::future<void> second = std::async(std::launch::async, [&] {
     write_output_file(dir, "report.html", trial_report_html(run, survey, assets));
-    const std::string figures = (std::filesystem::path(dir) / kFiguresDir).string();
-    for (const report::Figure& f : report::trial_figures(run.differences())) write_output_file(figures, f.file, f.svg);
   });
   if (!run.attitude.epochs_handed_on) {
     write_output_file(dir, "attitude.csv",
                       [&](const report::TextSink& write) { report::write_attitude_csv(run.attitude.epochs, write); });
   }
-  write_output_file(dir, "comparison.csv",
-                    [&](const report::TextSink& write) { report::write_comparison_csv(run.differences(), write); });
+  if (!run.comparison_csv_written) {
+    write_output_file(dir, "comparison.csv",
+                      [&](const report::TextSink& write) { report::write_comparison_csv(run.differences(), write); });
+  }
   write_output_file(dir, "report.md", trial_report_markdown(run, survey));
+  const std::string figures = (std::filesystem::path(dir) / kFiguresDir).string();
+  for (const report::Figure& f : report::trial_figures(run.differences())) write_output_file(figures, f.file, f.svg);
   if (run.attitude.baselines) write_baseline_files(*run.attitude.baselines, baseline_output_info(survey), dir);
   second.get();
 }

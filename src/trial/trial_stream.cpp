@@ -298,6 +298,7 @@ class StreamedRun {
       solved_speed.reserve(out.solved.size());
       for (const std::size_t number : out.solved.number) solved_speed.push_back(speed[number - 1]);
     }
+    if (options_.compared) options_.compared(out.differences());
     const calibration::SurveyPropagation propagation{{}, out.attitude.geometry.survey_sigma_m, std::move(mean_)};
     try {
       // Its inputs read, the run's one source of an InputError is the spilled samples.

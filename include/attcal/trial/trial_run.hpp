@@ -65,6 +65,9 @@ struct TrialRun {
   /// The sensor's errors propagated to a sounding against IHO S-44 (calibration/sounding_uncertainty.hpp),
   /// at the survey's [soundings] depth and beam angle.
   calibration::SoundingAssessment soundings;
+  /// comparison.csv was written while the diagnostics ran (stream_trial_into, outputs.hpp), so
+  /// write_trial_outputs leaves it.
+  bool comparison_csv_written = false;
 };
 
 /// What compare_sensor needs to propagate the BF survey error into the corrections (the
