@@ -79,8 +79,8 @@ void write_lines(const fs::path& file, const std::vector<std::string>& lines) {
   for (const std::string& l : lines) out << l << '\n';
 }
 
-// stream_trial_into: attitude.csv written as the epochs are solved, none of them kept, and
-// after write_trial_outputs the files the whole-file run writes. Where the streamed run is handed
+// stream_trial_into: attitude.csv written as the epochs are solved, none of them kept,
+// comparison.csv beside the diagnostics, and after write_trial_outputs the files the whole-file run writes. Where the streamed run is handed
 // on to the whole-file reading (`handed_on` false), the epochs are kept and attitude.csv is
 // written from them.
 void expect_written_as_whole_file_run(const io::Survey& survey, const TrialRun& whole, bool handed_on) {
@@ -93,6 +93,13 @@ void expect_written_as_whole_file_run(const io::Survey& survey, const TrialRun& 
     EXPECT_EQ(file_text(dir / "attitude.csv"), report::attitude_csv(whole.attitude.epochs));
   } else {
     EXPECT_FALSE(fs::exists(dir / "attitude.csv"));  // not a partial one
+  }
+  // comparison.csv, written beside the diagnostics by a run that was not handed on.
+  EXPECT_EQ(run.comparison_csv_written, handed_on);
+  if (handed_on) {
+    EXPECT_EQ(file_text(dir / "comparison.csv"), report::comparison_csv(whole.differences()));
+  } else {
+    EXPECT_FALSE(fs::exists(dir / "comparison.csv"));
   }
   EXPECT_EQ(results(run, survey), results(whole, survey));
   write_trial_outputs(run, survey, dir.string(), report::ReportAssets{});
@@ -109,6 +116,19 @@ void expect_same_as_whole_file_run(const io::Survey& survey, bool handed_on = tr
     EXPECT_EQ(outputs(stream_trial(survey, o), survey), expected) << threads << " solver threads";
   }
   expect_written_as_whole_file_run(survey, whole_trial, handed_on);
+  {
+    // The compared epochs handed on before the diagnostics, once: the result's, where they stay.
+    StreamOptions o;
+    int calls = 0;
+    calibration::Differences seen;
+    o.compared = [&](const calibration::Differences& d) {
+      ++calls;
+      seen = d;
+    };
+    const TrialRun r = stream_trial(survey, o);
+    EXPECT_EQ(calls, handed_on ? 1 : 0);
+    if (handed_on) EXPECT_EQ(report::comparison_csv(seen), report::comparison_csv(r.differences()));
+  }
   const AttitudeRun whole = run_attitude(survey);
   const AttitudeRun streamed = stream_attitude(survey);
   EXPECT_EQ(report::attitude_csv(streamed.epochs), report::attitude_csv(whole.epochs));
@@ -200,6 +220,7 @@ TEST(StreamTrial, AnInputErrorIsTheWholeFileRunsError) {
     EXPECT_EQ(std::string(e.what()), expected);
   }
   EXPECT_FALSE(fs::exists(dir / "attitude.csv"));  // no partial file is left
+  EXPECT_FALSE(fs::exists(dir / "comparison.csv"));
 }
 
 TEST(StreamTrial, AnErrorOfWhatTheEpochsAreHandedToEndsTheRun) {
