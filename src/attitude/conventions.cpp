@@ -55,7 +55,9 @@ Eigen::Matrix3d rotation_ll_to_bf(const PaperAngles& a) { return rotation_and_de
 PaperAngles paper_angles_from_rotation(const Eigen::Matrix3d& m) {
   // Row 2 of eq. 2 is (-cos p sin h, cos p cos h, sin p); column 3 is (-sin r cos p, ., cos r cos p).
   PaperAngles a;
-  const double cp = std::hypot(m(1, 0), m(1, 1));
+  // cos p >= 0; the entries are at most 1, so the plain root of the squares cannot overflow
+  // (std::hypot's care costs more than the rest of this function).
+  const double cp = std::sqrt(m(1, 0) * m(1, 0) + m(1, 1) * m(1, 1));
   a.p_rad = std::atan2(m(1, 2), cp);
   if (cp > 1e-12) {
     a.h_rad = std::atan2(-m(1, 0), m(1, 1));

@@ -49,13 +49,13 @@ attitude::MarineAttitude predicted_sensor(const Eigen::Matrix3d& r_mis, const at
 // d (marine angles of exp([delta]x) R) / d delta at delta = 0 (3x3, columns delta_x, delta_y,
 // delta_z; rows heading, pitch, roll): for R = R_hat R_g the predicted sensor's angles, for
 // R = R_hat the mounting angles. The chain rule through
-// paper_angles_from_rotation's p = atan2(m12, hypot(m10, m11)), h = atan2(-m10, m11),
+// paper_angles_from_rotation's p = atan2(m12, c), c = sqrt(m10^2 + m11^2), h = atan2(-m10, m11),
 // r = atan2(-m02, m22) with dR = [delta]x R, whose rows are
 //   dR_0 = -dz R_1 + dy R_2,   dR_1 = dz R_0 - dx R_2,   dR_2 = -dy R_0 + dx R_1.
-// At pitch +-90 deg (hypot(m10, m11) below paper_angles_from_rotation's 1e-12) heading and roll
+// At pitch +-90 deg (c below paper_angles_from_rotation's 1e-12) heading and roll
 // are not differentiable; their rows are 0 there.
 Eigen::Matrix3d angle_jacobian(const Eigen::Matrix3d& m) {
-  const double c = std::hypot(m(1, 0), m(1, 1));
+  const double c = std::sqrt(m(1, 0) * m(1, 0) + m(1, 1) * m(1, 1));  // as paper_angles_from_rotation
   Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
   for (int axis = 0; axis < 3; ++axis) {
     // d m(1, k), d m(0, 2), d m(2, 2) for delta along this axis.
@@ -97,11 +97,12 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   std::vector<std::int64_t> index;
   index.reserve(gnss.size());  // at most one per epoch: never grown by doubling
   std::size_t n = 0;
+  // The sensor asked for in epoch order (one walk), R_g formed after, block by block on every core.
   for (std::size_t k = 0; k < gnss.size(); ++k) {
     const std::optional<AlignedSample> a = sensor_at(k);
     if (!a || std::isnan(a->pitch_rad) || std::isnan(a->roll_rad)) continue;
     if (n++ % kChunk == 0) blocks.emplace_back().reserve(kChunk);
-    blocks.back().push_back({attitude::quaternion_ll_to_bf(attitude::to_paper(gnss[k])), {a->heading_rad, a->pitch_rad, a->roll_rad}, k});
+    blocks.back().push_back({{}, {a->heading_rad, a->pitch_rad, a->roll_rad}, k});
     index.push_back(grid_index[k]);
   }
   const auto epoch = [&blocks](std::size_t i) -> const Epoch& { return blocks[i / kChunk][i % kChunk]; };
@@ -110,16 +111,22 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     est.why = "fewer than 10 epochs with the sensor's pitch and roll";
     return est;
   }
+  const std::size_t chunks = blocks.size();
 
-  // 1. Chordal mean projected onto SO(3).
-  Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
-  for (const std::vector<Epoch>& block : blocks) {
-    for (const Epoch& e : block) {
-      attitude::MarineAttitude s = e.sensor;
-      if (std::isnan(s.heading_rad)) s.heading_rad = gnss[e.k].heading_rad;
-      sum += attitude::rotation_ll_to_bf(attitude::to_paper(s)) * e.r_g().transpose();
+  // 1. Chordal mean projected onto SO(3); partial sums per block, added in order.
+  std::vector<Eigen::Matrix3d> block_sum(chunks, Eigen::Matrix3d::Zero());
+  detail::parallel_ranges(chunks, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c) {
+      for (Epoch& e : blocks[c]) {
+        e.q_g = attitude::quaternion_ll_to_bf(attitude::to_paper(gnss[e.k]));
+        attitude::MarineAttitude s = e.sensor;
+        if (std::isnan(s.heading_rad)) s.heading_rad = gnss[e.k].heading_rad;
+        block_sum[c] += attitude::rotation_ll_to_bf(attitude::to_paper(s)) * e.r_g().transpose();
+      }
     }
-  }
+  }, 1);
+  Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+  for (const Eigen::Matrix3d& b : block_sum) sum += b;
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(sum, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d fix = Eigen::Matrix3d::Identity();
   fix(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
@@ -152,7 +159,6 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     Eigen::Vector3d ss = Eigen::Vector3d::Zero(), count = Eigen::Vector3d::Zero();
     Eigen::Vector3d sum_r = Eigen::Vector3d::Zero(), sum_before = Eigen::Vector3d::Zero();
   };
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
   std::vector<Sums> part(chunks);
   auto linearise = [&](bool spread) {
     detail::parallel_ranges(chunks, [&](std::size_t begin, std::size_t end) {
