@@ -1,5 +1,4 @@
 // SPDX-License-Identifier: MIT
-#include <Eigen/Cholesky>
 #include <limits>
 
 #include "attcal/attitude/gauss_helmert.hpp"
@@ -11,7 +10,8 @@ namespace attcal::attitude {
 namespace {
 
 // J = N^-1 A^T M^-1 with the sizes fixed for K baselines (Eigen::Dynamic: any): M = L L^T
-// factored in place, G = M^-1 A = L^-T L^-1 A, N = A^T G, J = N^-1 G^T (M symmetric).
+// factored in place, G = M^-1 A = L^-T L^-1 A, N = A^T G, J = N^-1 G^T (M symmetric), N
+// factored in place too.
 template <int K>
 Eigen::MatrixXd sensitivity(const EpochObservations& obs, const PaperAngles& angles) {
   constexpr int D = internal::kStackRows<K>;
@@ -32,8 +32,14 @@ Eigen::MatrixXd sensitivity(const EpochObservations& obs, const PaperAngles& ang
   Eigen::Matrix<double, D, 3> g = aw.template leftCols<3>();
   internal::forward_substitute(m, &g);
   internal::backward_substitute(m, &g);
-  const Eigen::Matrix3d n = aw.template leftCols<3>().transpose() * g;
-  return n.ldlt().solve(g.transpose());
+  Eigen::Matrix3d n = aw.template leftCols<3>().transpose() * g;  // N = L_N L_N^T
+  if (!internal::cholesky_in_place(&n)) {
+    return Eigen::MatrixXd::Constant(3, rows, std::numeric_limits<double>::quiet_NaN());
+  }
+  Eigen::Matrix<double, 3, D> j = g.transpose();
+  internal::forward_substitute(n, &j);
+  internal::backward_substitute(n, &j);
+  return j;
 }
 
 }  // namespace

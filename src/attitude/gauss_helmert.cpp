@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "attcal/attitude/gauss_helmert.hpp"
 
-#include <Eigen/Cholesky>
 #include <array>
 #include <cassert>
 #include <cmath>
@@ -46,10 +45,12 @@ OutlierTest snoop(const MatD& l_inverse, const MatD3& g, const Eigen::Matrix3d& 
   OutlierTest best;
   best.critical = critical_value(1.0 - outlier_significance, 3);
   auto consider = [&](int antenna, const auto& l_inverse_e, const Eigen::Matrix3d& g_e, const Eigen::Vector3d& k_j) {
-    const Eigen::Matrix3d q_jj = l_inverse_e.transpose().lazyProduct(l_inverse_e) - g_e * n_inverse * g_e.transpose();
-    const Eigen::LLT<Eigen::Matrix3d> llt(q_jj);
-    if (llt.info() != Eigen::Success) return;  // a bias the parameters absorb: not testable
-    const double t = k_j.dot(llt.solve(k_j));
+    // Q_jj = F F^T: T_j = |F^-1 k_j|^2.
+    Eigen::Matrix3d f = l_inverse_e.transpose().lazyProduct(l_inverse_e) - g_e * n_inverse * g_e.transpose();
+    if (!internal::cholesky_in_place(&f)) return;  // a bias the parameters absorb: not testable
+    Eigen::Vector3d y = k_j;
+    internal::forward_substitute(f, &y);
+    const double t = y.squaredNorm();
     if (best.antenna < 0 || t > best.statistic) {
       best.antenna = antenna;
       best.statistic = t;
@@ -90,7 +91,7 @@ GaussHelmertSolution adjust(const internal::FixedEpoch<K>& epoch, const GaussHel
   Eigen::Matrix<double, D, 4> aw(rows, 4);        // [A | w]
   Eigen::Matrix<double, D, 4> white_aw(rows, 4);  // L^-1 [A | w]
   MatD m(rows, rows);                             // M, then L in its lower triangle
-  Eigen::LLT<Eigen::Matrix3d> n_llt;
+  Eigen::Matrix3d n_factor;                       // N, then its Cholesky factor in the lower triangle
   Eigen::Matrix3d n_inverse = Eigen::Matrix3d::Zero();
   Eigen::Vector3d dx = Eigen::Vector3d::Zero();
   VecD white_misclosure = VecD::Zero(rows), correlates = VecD::Zero(rows), rt_k = VecD::Zero(rows);
@@ -109,18 +110,22 @@ GaussHelmertSolution adjust(const internal::FixedEpoch<K>& epoch, const GaussHel
     white_aw = aw;
     internal::forward_substitute(m, &white_aw);
     const Eigen::Matrix<double, 3, 4> normal = white_aw.template leftCols<3>().transpose().lazyProduct(white_aw);
-    n_llt.compute(normal.template leftCols<3>());
-    if (n_llt.info() != Eigen::Success) {
+    n_factor = normal.template leftCols<3>();
+    if (!internal::cholesky_in_place(&n_factor)) {
       s.rejection = Rejection::degenerate_geometry;
       return s;
     }
     // The predicted precision (GaussHelmertOptions::max_angle_sd_rad): NaN fails too.
-    n_inverse = n_llt.solve(Eigen::Matrix3d::Identity());
+    n_inverse.setIdentity();
+    internal::forward_substitute(n_factor, &n_inverse);
+    internal::backward_substitute(n_factor, &n_inverse);
     if (!(n_inverse.diagonal().maxCoeff() <= options.max_angle_sd_rad * options.max_angle_sd_rad)) {
       s.rejection = Rejection::weak_geometry;
       return s;
     }
-    dx.noalias() = -n_llt.solve(normal.col(3));
+    dx = -normal.col(3);
+    internal::forward_substitute(n_factor, &dx);
+    internal::backward_substitute(n_factor, &dx);
     white_misclosure.noalias() = white_aw.template leftCols<3>().lazyProduct(dx);
     white_misclosure += white_aw.col(3);
     correlates = white_misclosure;
