@@ -15,6 +15,7 @@ namespace attcal::report {
 
 struct AttitudeCsvWriter::Buffer {
   fmt::memory_buffer text;
+  IsoTimeFormatter time{3};
 };
 
 AttitudeCsvWriter::AttitudeCsvWriter(TextSink write) : write_(std::move(write)), out_(std::make_unique<Buffer>()) {
@@ -28,16 +29,23 @@ AttitudeCsvWriter::~AttitudeCsvWriter() = default;
 
 void AttitudeCsvWriter::add(const attitude::EpochAttitude& e) {
   fmt::memory_buffer& out = out_->text;
-  const std::string t = format_iso(e.time, 3);
+  const std::string_view t = out_->time(e.time);
   if (!e.solved) {
     fmt::format_to(std::back_inserter(out), FMT_COMPILE("{},,,,,,,,{},{}\n"), t, e.antennas, e.status);
   } else {
     const Eigen::Vector3d sd = e.sd_rad();
-    fmt::format_to(std::back_inserter(out), FMT_COMPILE("{},{:.7f},{:.7f},{:.7f},{:.2f},{:.2f},{:.2f},{:.3f},{},{}\n"), t,
-                   wrap_360_deg(rad_to_deg(e.attitude.heading_rad)), rad_to_deg(e.attitude.pitch_rad),
-                   rad_to_deg(e.attitude.roll_rad), rad_to_arcsec(sd[0]), rad_to_arcsec(sd[1]),
-                   rad_to_arcsec(sd[2]), e.sigma0, e.antennas,
-                   e.excluded_antenna.empty() ? e.status : e.status + " (" + e.excluded_antenna + " excluded)");
+    const double cells[7] = {wrap_360_deg(rad_to_deg(e.attitude.heading_rad)), rad_to_deg(e.attitude.pitch_rad),
+                             rad_to_deg(e.attitude.roll_rad), rad_to_arcsec(sd[0]), rad_to_arcsec(sd[1]),
+                             rad_to_arcsec(sd[2]), e.sigma0};
+    constexpr int kDecimals[7] = {7, 7, 7, 2, 2, 2, 3};
+    out.append(t.data(), t.data() + t.size());
+    for (int c = 0; c < 7; ++c) {
+      out.push_back(',');
+      detail::append_fixed(out, cells[c], kDecimals[c]);
+    }
+    fmt::format_to(std::back_inserter(out), FMT_COMPILE(",{},{}"), e.antennas, e.status);
+    if (!e.excluded_antenna.empty()) fmt::format_to(std::back_inserter(out), FMT_COMPILE(" ({} excluded)"), e.excluded_antenna);
+    out.push_back('\n');
   }
   detail::hand_on(out, write_);
 }

@@ -26,7 +26,7 @@ nlohmann::json precision_json(const calibration::AngleStatistics& s) {
 template <int Decimals>
 void put_cell(fmt::memory_buffer& out, double v) {
   out.push_back(',');
-  if (std::isfinite(v)) fmt::format_to(std::back_inserter(out), FMT_COMPILE("{:.{}f}"), v, Decimals);
+  if (std::isfinite(v)) detail::append_fixed(out, v, Decimals);
 }
 
 std::string dms(double rad) { return std::isfinite(rad) ? calibration::format_dms(rad) : std::string("-"); }
@@ -60,8 +60,9 @@ void write_comparison_csv(const calibration::Differences& differences, const Tex
                  "sensor_roll_deg,diff_heading_arcsec,diff_pitch_arcsec,diff_roll_arcsec\n",
                  against);
   auto heading_deg = [](double rad) { return std::isfinite(rad) ? wrap_360_deg(rad_to_deg(rad)) : rad; };
+  IsoTimeFormatter iso(3);
   for (const calibration::EpochDifference& d : differences) {
-    const std::string t = format_iso(d.time, 3);
+    const std::string_view t = iso(d.time);
     out.append(t.data(), t.data() + t.size());
     put_cell<7>(out, heading_deg(d.gnss.heading_rad));
     put_cell<7>(out, rad_to_deg(d.gnss.pitch_rad));

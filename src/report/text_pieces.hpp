@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// A formatting buffer handed to a TextSink (report/text_sink.hpp) whenever it holds a piece.
+// A formatting buffer handed to a TextSink (report/text_sink.hpp) whenever it holds a piece, and
+// the fixed-point numbers the long tables are made of.
 
 #include <fmt/format.h>
 
+#include <charconv>
+#include <iterator>
 #include <string>
 #include <string_view>
 
@@ -16,6 +19,20 @@ inline void hand_on(fmt::memory_buffer& out, const TextSink& write, bool last = 
   if (out.size() == 0 || (!last && out.size() < kTextPieceBytes)) return;
   write(std::string_view(out.data(), out.size()));
   out.clear();
+}
+
+/// Appends v with `decimals` decimals, the text of printf's %.*f and of fmt's {:.Nf} (both
+/// correctly rounded), by std::to_chars' fixed form, which takes two thirds of fmt's time: the CSV
+/// files print a dozen such numbers an epoch. Values too long for the buffer (beyond 1e50) go
+/// through fmt.
+inline void append_fixed(fmt::memory_buffer& out, double v, int decimals) {
+  char buf[64];
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  if (r.ec == std::errc()) {
+    out.append(buf, r.ptr);
+  } else {
+    fmt::format_to(std::back_inserter(out), "{:.{}f}", v, decimals);
+  }
 }
 
 /// The text a writer hands to its sink, as one string.

@@ -3,9 +3,11 @@
 
 #include <fmt/compile.h>
 
+#include <algorithm>
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace attcal {
 namespace {
@@ -89,22 +91,41 @@ bool earlier(const Time& a, const Time& b) {
   return a.ns() < b.ns();
 }
 
-std::string format_iso(const Time& t, int decimals) {
-  if (decimals < 0) decimals = 0;
-  if (decimals > 9) decimals = 9;
-  std::int64_t unit = 1;
-  for (int i = decimals; i < 9; ++i) unit *= 10;
+std::string format_iso(const Time& t, int decimals) { return std::string(IsoTimeFormatter(decimals)(t)); }
+
+IsoTimeFormatter::IsoTimeFormatter(int decimals)
+    : decimals_(std::clamp(decimals, 0, 9)), unit_(1), minute_(std::numeric_limits<std::int64_t>::min()) {
+  for (int i = decimals_; i < 9; ++i) unit_ *= 10;
+}
+
+std::string_view IsoTimeFormatter::operator()(const Time& t) {
+  constexpr std::int64_t kNsPerMinute = 60 * Time::kNsPerSecond;
   // Round to the requested decimals first, so 59.9996 s never prints as 60.000.
-  const std::int64_t rounded = floor_div(t.ns() + unit / 2, unit) * unit;
-  const Time r(rounded, t.scale());
-  const CalendarTime c = r.calendar();
-  const std::int64_t frac = r.ns_of_day() % Time::kNsPerSecond / unit;
-  // Formatted with a format compiled in (no parsing per call): a long table prints a time a row.
-  char buf[64];
-  char* end = fmt::format_to(buf, FMT_COMPILE("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}"), c.year, c.month, c.day, c.hour,
-                             c.minute, static_cast<int>(c.second));
-  if (decimals > 0) end = fmt::format_to(end, FMT_COMPILE(".{:0{}}"), frac, decimals);
-  return std::string(buf, end);
+  const std::int64_t rounded = floor_div(t.ns() + unit_ / 2, unit_) * unit_;
+  const std::int64_t minute = floor_div(rounded, kNsPerMinute);
+  if (minute != minute_) {
+    const CalendarTime c = Time(minute * kNsPerMinute, t.scale()).calendar();
+    // Formatted with a format compiled in (no parsing per call).
+    prefix_ = static_cast<std::size_t>(
+        fmt::format_to(text_, FMT_COMPILE("{:04}-{:02}-{:02}T{:02}:{:02}:"), c.year, c.month, c.day, c.hour, c.minute) -
+        text_);
+    minute_ = minute;
+  }
+  const std::int64_t in_minute = rounded - minute * kNsPerMinute;
+  const std::int64_t second = in_minute / Time::kNsPerSecond;
+  char* end = text_ + prefix_;
+  *end++ = static_cast<char>('0' + second / 10);
+  *end++ = static_cast<char>('0' + second % 10);
+  if (decimals_ > 0) {
+    *end++ = '.';
+    std::int64_t frac = in_minute % Time::kNsPerSecond / unit_;
+    for (int d = decimals_ - 1; d >= 0; --d) {
+      end[d] = static_cast<char>('0' + frac % 10);
+      frac /= 10;
+    }
+    end += decimals_;
+  }
+  return {text_, static_cast<std::size_t>(end - text_)};
 }
 
 bool parse_iso(std::string_view s, TimeScale scale, Time& out) {

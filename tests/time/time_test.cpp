@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "attcal/time/time.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 namespace attcal {
@@ -44,6 +45,38 @@ TEST(Time, FormatsIsoWithRoundingIntoTheNextMinute) {
   EXPECT_EQ(format_iso(t, 3), "2014-08-01T00:01:00.000");
   EXPECT_EQ(format_iso(t, 4), "2014-08-01T00:00:59.9996");
   EXPECT_EQ(format_iso(t, 0), "2014-08-01T00:01:00");
+}
+
+TEST(Time, IsoFormatterReusedGivesEachTimeItsOwnText) {
+  // A formatter kept over a table's rows (its minute's text kept from the row before) against
+  // each time's calendar, rounded to the decimals and formatted field by field: steps of 0.1 s,
+  // 7.3 s and 59.99 s across minutes, hours, a day, a year's end and the GPS epoch, forwards and
+  // back, for every number of decimals.
+  const auto reference = [](const Time& t, int decimals) {
+    std::int64_t unit = 1;
+    for (int i = decimals; i < 9; ++i) unit *= 10;
+    const std::int64_t ns = t.ns() + unit / 2;
+    const std::int64_t rounded = (ns >= 0 ? ns / unit : -((-ns + unit - 1) / unit)) * unit;
+    const Time r(rounded, t.scale());
+    const CalendarTime c = r.calendar();
+    std::string text = fmt::format("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}", c.year, c.month, c.day, c.hour, c.minute,
+                                   static_cast<int>(c.second));
+    if (decimals > 0) text += fmt::format(".{:0{}}", r.ns_of_day() % Time::kNsPerSecond / unit, decimals);
+    return text;
+  };
+  const Time starts[] = {Time::from_calendar({2018, 12, 31, 23, 58, 30.0}, TimeScale::gpst),
+                         Time::from_calendar({1980, 1, 6, 0, 0, 0.3}, TimeScale::gpst)};
+  for (int decimals = 0; decimals <= 9; ++decimals) {
+    for (const Time& start : starts) {
+      for (const std::int64_t step_ns : {100'000'000LL, 7'300'000'001LL, 59'990'000'000LL, -100'000'000LL, -7'300'000'001LL}) {
+        IsoTimeFormatter iso(decimals);
+        for (int k = 0; k < 400; ++k) {
+          const Time t(start.ns() + k * step_ns + 499'999, TimeScale::gpst);
+          ASSERT_EQ(iso(t), reference(t, decimals)) << decimals << " decimals, step " << step_ns << " ns, row " << k;
+        }
+      }
+    }
+  }
 }
 
 TEST(Time, IsoYearsOutsideTheRepresentableRangeAreRejected) {

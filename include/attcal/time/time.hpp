@@ -80,6 +80,24 @@ bool earlier(const Time& a, const Time& b);
 /// "YYYY-MM-DDThh:mm:ss.sss" with the given number of decimals (0-9) and no zone suffix.
 std::string format_iso(const Time& t, int decimals = 3);
 
+/// format_iso for the times of a long table, which mostly share their minute with the row
+/// before: the text up to the minute is kept from the last call and only the seconds are formatted
+/// anew. The same text as format_iso, which is written with it.
+class IsoTimeFormatter {
+ public:
+  /// decimals as format_iso's (clamped to 0-9).
+  explicit IsoTimeFormatter(int decimals = 3);
+  /// format_iso(t, decimals); the text stays valid until the next call.
+  std::string_view operator()(const Time& t);
+
+ private:
+  int decimals_;
+  std::int64_t unit_;  // ns per last decimal
+  std::int64_t minute_;  // of the text kept, minutes since the scale's epoch
+  std::size_t prefix_ = 0;  // "YYYY-MM-DDThh:mm:"
+  char text_[48];
+};
+
 /// Parses "YYYY-MM-DD[Thh:mm:ss[.fff...]][Z]" (or a space for 'T'); the scale is given. Returns
 /// false on malformed text.
 bool parse_iso(std::string_view text, TimeScale scale, Time& out);
