@@ -50,11 +50,15 @@ void angle_sums(const GnssSeries& series, std::span<const Eigen::Vector3d> diffe
   }
 }
 
-// Pooled pitch/roll correlation of sensor and GNSS with the sensor aligned at each of `at`,
-// walked twice (the means, then the centred sums) without keeping the alignments. Every epoch
-// is aligned at all of `at` before the next, so that the samples near it, which each of the
-// shifted alignments reads, are read once per walk (through one window) instead of once per
-// shift; each shift's sums add the same terms in the same order as a walk of its own.
+// Pooled pitch/roll correlation of sensor and GNSS with the sensor aligned at each of `at`, in one
+// walk without keeping the alignments. Every epoch is aligned at all of `at` before the next, so
+// that the samples near it, which each of the shifted alignments reads, are read once (through
+// one window) instead of once per shift; each shift's sums add the same terms in the same order as
+// a walk of its own. The sums are of the angles less a shift K_a, the series' first GNSS angle
+// (sensor and GNSS agree to within the sensor's error), and the centred sums follow from them,
+//     S_xy = sum x'y' - (sum x')(sum y') / n,   x' = x - K_a, y' = y - K_a,
+// which loses eps (1 + (mean - K_a)^2 / variance) relative: the angles' spread is of the order of
+// their distance from K_a.
 std::vector<double> pooled_correlations(const GnssSeries& series, const SampleStore& sensor,
                                         std::span<const AlignOptions> at) {
   const auto gnss_angle = [&](std::size_t k, int a) {
@@ -62,56 +66,33 @@ std::vector<double> pooled_correlations(const GnssSeries& series, const SampleSt
   };
   const auto sensor_angle = [](const AlignedSample& s, int a) { return a == 0 ? s.pitch_rad : s.roll_rad; };
   struct Sums {
-    double ms[2] = {}, mg[2] = {};
     std::size_t n[2] = {};
-    double cov[2] = {}, vs[2] = {}, vg[2] = {};
+    double x[2] = {}, y[2] = {}, xy[2] = {}, xx[2] = {}, yy[2] = {};
   };
   std::vector<Sums> sums(at.size());
-  const auto cursors = [&](SampleWindow& window) {
-    std::vector<AlignmentCursor> c;
-    c.reserve(at.size());
-    for (const AlignOptions& o : at) c.emplace_back(window, o);
-    return c;
-  };
-  // The samples the slowest of the cursors may still read.
-  const auto release = [](SampleWindow& window, const std::vector<AlignmentCursor>& c) {
+  if (series.size() == 0) return std::vector<double>(at.size(), LatencyFit::kNaN);
+  const double shift[2] = {gnss_angle(0, 0), gnss_angle(0, 1)};
+  SampleWindow window(sensor);
+  std::vector<AlignmentCursor> cursors;
+  cursors.reserve(at.size());
+  for (const AlignOptions& o : at) cursors.emplace_back(window, o);
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    // The samples the slowest of the cursors may still read.
     std::size_t first = window.size();
-    for (const AlignmentCursor& cursor : c) first = std::min(first, cursor.first_needed());
+    for (const AlignmentCursor& cursor : cursors) first = std::min(first, cursor.first_needed());
     window.release_before(first);
-  };
-  SampleWindow means_window(sensor);
-  std::vector<AlignmentCursor> means = cursors(means_window);
-  for (std::size_t k = 0; k < series.size(); ++k) {
-    release(means_window, means);
     for (std::size_t c = 0; c < at.size(); ++c) {
-      const std::optional<AlignedSample> s = means[c].at(series.time[k]);
-      for (int a = 0; s && a < 2; ++a) {
-        if (std::isnan(sensor_angle(*s, a))) continue;
-        sums[c].ms[a] += sensor_angle(*s, a);
-        sums[c].mg[a] += gnss_angle(k, a);
-        ++sums[c].n[a];
-      }
-    }
-  }
-  for (Sums& m : sums) {
-    for (int a = 0; a < 2; ++a) {
-      m.ms[a] /= static_cast<double>(m.n[a]);
-      m.mg[a] /= static_cast<double>(m.n[a]);
-    }
-  }
-  SampleWindow centred_window(sensor);
-  std::vector<AlignmentCursor> centred = cursors(centred_window);
-  for (std::size_t k = 0; k < series.size(); ++k) {
-    release(centred_window, centred);
-    for (std::size_t c = 0; c < at.size(); ++c) {
-      const std::optional<AlignedSample> s = centred[c].at(series.time[k]);
+      const std::optional<AlignedSample> s = cursors[c].at(series.time[k]);
       Sums& m = sums[c];
       for (int a = 0; s && a < 2; ++a) {
-        if (m.n[a] < 3 || std::isnan(sensor_angle(*s, a))) continue;
-        const double x = sensor_angle(*s, a) - m.ms[a], y = gnss_angle(k, a) - m.mg[a];
-        m.cov[a] += x * y;
-        m.vs[a] += x * x;
-        m.vg[a] += y * y;
+        if (std::isnan(sensor_angle(*s, a))) continue;
+        const double x = sensor_angle(*s, a) - shift[a], y = gnss_angle(k, a) - shift[a];
+        ++m.n[a];
+        m.x[a] += x;
+        m.y[a] += y;
+        m.xy[a] += x * y;
+        m.xx[a] += x * x;
+        m.yy[a] += y * y;
       }
     }
   }
@@ -123,10 +104,11 @@ std::vector<double> pooled_correlations(const GnssSeries& series, const SampleSt
     double cov = 0.0, v_s = 0.0, v_g = 0.0;
     for (int a = 0; a < 2; ++a) {
       if (m.n[a] < 3) continue;
+      const double n = static_cast<double>(m.n[a]);
       used += m.n[a];
-      cov += m.cov[a];
-      v_s += m.vs[a];
-      v_g += m.vg[a];
+      cov += m.xy[a] - m.x[a] * m.y[a] / n;
+      v_s += m.xx[a] - m.x[a] * m.x[a] / n;
+      v_g += m.yy[a] - m.y[a] * m.y[a] / n;
     }
     if (used >= 3 && v_s > 0.0 && v_g > 0.0) correlation[c] = cov / std::sqrt(v_s * v_g);
   }

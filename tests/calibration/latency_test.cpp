@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "attcal/calibration/alignment.hpp"
 #include "synthetic_motion.hpp"
 
 namespace attcal::calibration {
@@ -92,6 +93,55 @@ TEST(Latency, OneFitIsBiasedByTheRatesButTheIterationIsNot) {
   ASSERT_TRUE(est.ok) << est.why;
   EXPECT_NEAR(est.estimate_s, 0.2, 2e-3) << "sd " << est.sd_s;
   EXPECT_GT(est.iterations, 2);
+}
+
+TEST(Latency, TheCurveIsThePooledCorrelationOfTheShiftedAlignments) {
+  // Each point of the curve against the sensor aligned at its shifted latency by align() and the
+  // pooled pitch/roll correlation formed in two passes in long double. The curve's one pass of
+  // shifted sums over 1500 epochs and two angles loses at most about n eps (1 + (mean - K)^2 /
+  // variance) ~ 3000 * 1.1e-16 * 10 ~ 3e-12; the bound is 1e-11, where a wrong centring or
+  // pooling is off by 1e-3 or more.
+  const GnssSeries gnss = testing::gnss_series(300.0, 0.2, arcsec_to_rad(20.0), 11);
+  SensorErrors e;
+  e.tau_s = 0.1;
+  e.bias_rad = {arcsec_to_rad(300.0), arcsec_to_rad(-200.0), arcsec_to_rad(150.0)};
+  e.noise_rad = {arcsec_to_rad(60.0), arcsec_to_rad(30.0), arcsec_to_rad(30.0)};
+  const std::vector<attitude::AttitudeSample> sensor = testing::sensor_log(300.0, 0.03, e, 12);
+  AlignOptions configured;
+  configured.latency_s = 0.02;
+  const LatencyEstimate est = estimate_latency(gnss, sensor_angles(sensor), configured);
+  ASSERT_TRUE(est.ok) << est.why;
+  ASSERT_GE(est.curve.size(), 3U);
+  for (const CrossCorrelationPoint& point : est.curve) {
+    AlignOptions shifted = configured;
+    shifted.latency_s = configured.latency_s + point.lag_s;
+    const Alignment aligned = align(gnss.time, sensor, shifted);
+    long double cov = 0.0L, v_s = 0.0L, v_g = 0.0L;
+    for (int a = 0; a < 2; ++a) {
+      const auto sensor_angle = [a](const AlignedSample& x) { return a == 0 ? x.pitch_rad : x.roll_rad; };
+      const auto gnss_angle = [&](std::size_t k) { return a == 0 ? gnss.attitude[k].pitch_rad : gnss.attitude[k].roll_rad; };
+      long double ms = 0.0L, mg = 0.0L;
+      std::size_t n = 0;
+      for (std::size_t k = 0; k < gnss.size(); ++k) {
+        if (!aligned.at_epoch[k] || std::isnan(sensor_angle(*aligned.at_epoch[k]))) continue;
+        ms += sensor_angle(*aligned.at_epoch[k]);
+        mg += gnss_angle(k);
+        ++n;
+      }
+      ASSERT_GE(n, 3U);
+      ms /= static_cast<long double>(n);
+      mg /= static_cast<long double>(n);
+      for (std::size_t k = 0; k < gnss.size(); ++k) {
+        if (!aligned.at_epoch[k] || std::isnan(sensor_angle(*aligned.at_epoch[k]))) continue;
+        const long double x = sensor_angle(*aligned.at_epoch[k]) - ms, y = gnss_angle(k) - mg;
+        cov += x * y;
+        v_s += x * x;
+        v_g += y * y;
+      }
+    }
+    const double want = static_cast<double>(cov / std::sqrt(v_s * v_g));
+    EXPECT_NEAR(point.correlation, want, 1e-11) << "lag " << point.lag_s << " s";
+  }
 }
 
 TEST(Latency, SamplesSpilledToAFileGiveTheEstimateOfSamplesInMemory) {
