@@ -20,7 +20,6 @@ constexpr std::size_t kMinEpochs = 10;
 constexpr int kMaxIterations = 20;
 constexpr double kTolerance = 1e-10;
 constexpr std::size_t kChunk = 4096;  // epochs per partial sum: the sums do not depend on the threads
-constexpr std::size_t kUBlock = 65536;  // epochs whose HAC neighbour sums u_i are held at once (1.5 MiB)
 
 Eigen::Matrix3d so3_exp(const Eigen::Vector3d& delta) {
   const double angle = delta.norm();
@@ -233,7 +232,6 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   // The scores g_k = J_k^T W r_k at the final r_hat and weights, one vector per component (the
   // form the truncation lags read), and the spreads' sums of squares about the means, per chunk.
   std::vector<double> score_c[3] = {std::vector<double>(n), std::vector<double>(n), std::vector<double>(n)};
-  const auto score = [&score_c](std::size_t k) { return Eigen::Vector3d(score_c[0][k], score_c[1][k], score_c[2][k]); };
   std::vector<Eigen::Vector3d> var_before(chunks, Eigen::Vector3d::Zero()), var_after(chunks, Eigen::Vector3d::Zero());
   detail::parallel_ranges(chunks, [&](std::size_t begin, std::size_t end) {
     Eigen::Matrix3d j;
@@ -271,37 +269,8 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     for (std::size_t c = begin; c < end; ++c) lags[c] = effective_sample_size(score_c[c], index).truncation_lag;
   }, 1);
   const std::size_t bandwidth = std::max({lags[0], lags[1], lags[2]});
-  // S = sum_i g_i g_i^T + sum_{0 < lag <= L} w_lag (G_lag + G_lag^T), G_lag = sum_i g_i g_{i+lag}^T,
-  // summed as sum_i (g_i g_i^T + g_i u_i^T + u_i g_i^T) with u_i = sum_j w_{lag(i, j)} g_j over the
-  // epochs j within L grid steps after i: the neighbours weighted first, one outer product an epoch.
-  std::vector<double> bartlett(bandwidth + 1);
-  for (std::size_t lag = 1; lag <= bandwidth; ++lag) {
-    bartlett[lag] = 1.0 - static_cast<double>(lag) / static_cast<double>(bandwidth + 1);
-  }
-  // The u_i of a block of epochs on both cores (each its own), then summed in order: a block's
-  // u_i at a time, not every epoch's.
-  std::vector<Eigen::Vector3d> u(std::min(n, kUBlock));
-  Eigen::Matrix3d s = Eigen::Matrix3d::Zero(), cross = Eigen::Matrix3d::Zero();
-  for (std::size_t first = 0; first < n; first += kUBlock) {
-    const std::size_t block = std::min(kUBlock, n - first);
-    detail::parallel_ranges(block, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t b = begin; b < end; ++b) {
-        const std::size_t i = first + b;
-        Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
-        for (std::size_t j = i + 1; j < n && index[j] - index[i] <= static_cast<std::int64_t>(bandwidth); ++j) {
-          weighted += bartlett[static_cast<std::size_t>(index[j] - index[i])] * score(j);
-        }
-        u[b] = weighted;
-      }
-    });
-    for (std::size_t b = 0; b < block; ++b) {
-      const Eigen::Vector3d g = score(first + b);
-      s += g * g.transpose();
-      cross += g * u[b].transpose();
-    }
-  }
-  std::vector<Eigen::Vector3d>().swap(u);
-  s += cross + cross.transpose();
+  // S = sum_i g_i g_i^T + sum_{0 < lag <= L} w_lag (G_lag + G_lag^T), G_lag = sum_i g_i g_{i+lag}^T.
+  const Eigen::Matrix3d s = hac_covariance({score_c[0], score_c[1], score_c[2]}, index, bandwidth);
   for (std::vector<double>& c : score_c) std::vector<double>().swap(c);
   const Eigen::Matrix3d h_inv = h.inverse();
   const Eigen::Matrix3d cov_delta = h_inv * s * h_inv;

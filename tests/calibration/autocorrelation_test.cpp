@@ -186,5 +186,51 @@ TEST(HacVariance, MatchesTheBruteForceBartlettSumPastTheFftsFirstLag) {
               1e-12 * static_cast<double>(scale));
 }
 
+TEST(HacCovariance, MatchesTheBruteForceBartlettSumsAndTheScalarVariance) {
+  // Three correlated AR(1) components on a grid with a tenth of it missing and two stretches
+  // longer than the bandwidth missing (windows that empty), over more than two of the running
+  // sums' 65536-epoch blocks. Against the Bartlett-weighted pair sums by brute force in long
+  // double, relative to sum_i |psi_i|^2 (1 + 2 L), the sums' scale: the running sums lose about
+  // eps per update within a block (2^16 updates at most, ~1e-11 in the worst case, typically
+  // sqrt of that), the bound 1e-10; and each diagonal entry against hac_variance, which forms its
+  // lag sums by FFT.
+  const GappedSeries a = gapped_ar1(150000, 0.95, 21), b = gapped_ar1(150000, 0.8, 22);
+  std::vector<double> psi[3];
+  std::vector<std::int64_t> index;
+  for (std::size_t i = 0; i < a.x.size(); ++i) {
+    const std::int64_t k = a.index[i];
+    if ((k > 40000 && k < 40400) || (k > 131000 && k < 132500)) continue;
+    index.push_back(k);
+    psi[0].push_back(a.x[i]);
+    psi[1].push_back(0.6 * a.x[i] + b.x[std::min(i, b.x.size() - 1)]);
+    psi[2].push_back(-0.3 * a.x[i] + 0.1);
+  }
+  for (const std::size_t bandwidth : {0UL, 37UL, 300UL}) {
+    long double expected[3][3] = {}, scale = 0.0L;
+    for (std::size_t i = 0; i < index.size(); ++i) {
+      for (int r = 0; r < 3; ++r) scale += static_cast<long double>(psi[r][i]) * psi[r][i] * (1.0L + 2.0L * bandwidth);
+      for (std::size_t j = i; j < index.size() && index[j] - index[i] <= static_cast<std::int64_t>(bandwidth); ++j) {
+        const auto lag = static_cast<long double>(index[j] - index[i]);
+        const long double w = 1.0L - lag / static_cast<long double>(bandwidth + 1);
+        for (int r = 0; r < 3; ++r) {
+          for (int c = 0; c < 3; ++c) {
+            const long double pair = static_cast<long double>(psi[r][i]) * psi[c][j];
+            expected[r][c] += w * pair;
+            if (j != i) expected[c][r] += w * pair;
+          }
+        }
+      }
+    }
+    const Eigen::Matrix3d s = hac_covariance({psi[0], psi[1], psi[2]}, index, bandwidth);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(s(r, c), static_cast<double>(expected[r][c]), 1e-10 * static_cast<double>(scale))
+            << "L " << bandwidth << ", entry " << r << c;
+      }
+      EXPECT_NEAR(s(r, r), hac_variance(psi[r], index, bandwidth), 1e-10 * static_cast<double>(scale)) << "L " << bandwidth;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace attcal::calibration

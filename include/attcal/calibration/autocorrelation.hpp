@@ -38,6 +38,8 @@
 /// G_k = sum_i psi_i psi_{i+k} (pairs on the grid, as above), Bartlett weights and bandwidth L
 /// the Geyer truncation lag of psi itself.
 
+#include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -77,5 +79,16 @@ EffectiveSampleSize effective_sample_size(std::span<const double> x, std::span<c
 /// HAC variance of sum_i psi_i (influence terms on grid indices `index`, strictly increasing),
 /// with the Bartlett kernel and the bandwidth L given (lags in grid steps).
 double hac_variance(std::span<const double> psi, std::span<const std::int64_t> index, std::size_t bandwidth);
+
+/// HAC covariance of sum_i psi_i for 3-vector terms psi_i = (psi[0][i], psi[1][i], psi[2][i]) on
+/// grid indices `index` (strictly increasing), the Bartlett kernel and bandwidth L:
+///     S = sum_i psi_i psi_i^T + sum_{0 < k <= L} w_k (G_k + G_k^T),  G_k = sum_i psi_i psi_{i+k}^T,
+/// (pairs k grid steps apart, w_k = 1 - k / (L + 1)), summed as sum_i (psi_i psi_i^T + psi_i u_i^T +
+/// u_i psi_i^T) with u_i = sum_{0 < d_ij <= L} w_{d_ij} psi_j. The triangle's u_i follow from two
+/// running sums over the window of the L grid steps after i, p_i = sum psi_j and
+/// q_i = sum d_ij psi_j: u_i = p_i - q_i / (L + 1), at O(1) per epoch instead of O(L); the
+/// windows restart every 65536 epochs, so that the sums' rounding does not build up.
+Eigen::Matrix3d hac_covariance(const std::array<std::span<const double>, 3>& psi, std::span<const std::int64_t> index,
+                               std::size_t bandwidth);
 
 }  // namespace attcal::calibration
