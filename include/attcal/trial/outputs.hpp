@@ -65,14 +65,15 @@ std::string trial_report_html(const TrialRun& run, const io::Survey& survey, con
 
 /// stream_trial (trial_stream.hpp) writing dir/attitude.csv as the epochs are solved
 /// (StreamOptions::epochs, `options`' own replaced), so that the run keeps only a compact record
-/// of them; write_trial_outputs then writes the other files. Where the run was handed on to the
-/// whole-file reading it kept its epochs, and write_trial_outputs writes attitude.csv from them.
-/// Throws what stream_trial throws, and InputError when the file cannot be written; no
-/// attitude.csv is left then.
+/// of them, and dir/comparison.csv on a thread of its own while the diagnostics run
+/// (StreamOptions::compared; TrialRun::comparison_csv_written); write_trial_outputs then writes
+/// the other files. Where the run was handed on to the whole-file reading it kept its epochs and
+/// wrote neither, and write_trial_outputs writes both. Throws what stream_trial throws, and
+/// InputError when a file cannot be written; neither file is left then.
 TrialRun stream_trial_into(const io::Survey& survey, const std::string& dir, StreamOptions options = {});
 
 /// attitude.csv (unless the run handed its epochs on: AttitudeRun::epochs_handed_on),
-/// comparison.csv, summary.json, report.md with its figures (figures/*.svg,
+/// comparison.csv (unless TrialRun::comparison_csv_written), summary.json, report.md with its figures (figures/*.svg,
 /// report/trial_figures.hpp) and report.html of a field check; from raw GNSS also the baselines'
 /// files (baseline_outputs.hpp).
 void write_trial_outputs(const TrialRun& run, const io::Survey& survey, const std::string& dir,
