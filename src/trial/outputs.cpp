@@ -233,12 +233,12 @@ TrialRun stream_trial_into(const io::Survey& survey, const std::string& dir, Str
     });
   };
   TrialRun run = stream_trial(survey, options);
+  if (comparison_written.valid()) comparison_written.get();  // its error first: then neither file is kept
   if (run.attitude.epochs_handed_on) {
     csv.finish();
     file.commit();
   }
-  if (comparison_written.valid()) {
-    comparison_written.get();
+  if (comparison) {
     comparison->commit();
     run.comparison_csv_written = true;
   }
