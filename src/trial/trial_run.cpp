@@ -122,7 +122,8 @@ void EpochComparison::finish_into(TrialRun& run) {
 void complete_comparison(TrialRun& run, calibration::SampleStore samples,
                          const calibration::Alignment& alignment, const calibration::SurveyPropagation* propagation,
                          std::vector<double> speed, const io::SensorSection& options,
-                         const io::SoundingsSection& soundings) {
+                         const io::SoundingsSection& soundings,
+                         const std::function<void(const calibration::Differences&)>& compared) {
   const calibration::GnssSeries& series = run.solved.series;
   run.epochs = epoch_account(run.attitude);
   run.epochs.compared = run.compared.size();
@@ -145,9 +146,12 @@ void complete_comparison(TrialRun& run, calibration::SampleStore samples,
                                                  : "antenna 1 positions (" + run.attitude.positions.front().source +
                                                        "), central differences, horizontal in ENU");
   });
-  // The bins end before the misalignment begins: its vectors and theirs are the largest of the step.
-  run.diagnostics = calibration::diagnose_sensor(series, std::move(samples), align_options(options), propagation,
-                                                 [&] { run.bins = bins.get(); });
+  // The bins end before the misalignment begins: its vectors and theirs are the largest of the
+  // step. Work on the compared epochs may start beside them then, past the latency's peak.
+  run.diagnostics = calibration::diagnose_sensor(series, std::move(samples), align_options(options), propagation, [&] {
+    if (compared) compared(run.differences());
+    run.bins = bins.get();
+  });
   calibration::SoundingGeometry geometry;
   geometry.depth_m = soundings.depth_m;
   geometry.beam_angle_rad = deg_to_rad(soundings.beam_angle_deg);

@@ -4,6 +4,7 @@
 // (stream_trial) share, so that both give the same results.
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <span>
 
@@ -67,10 +68,13 @@ class EpochComparison {
 /// solved epochs (`alignment`'s tallies): the accounting, the diagnostics (`propagation` may be
 /// nullptr), the bins with `speed` (per solved epoch, m/s, NaN where unknown, or empty; released
 /// when the bins are done) and the soundings; `samples` are released by the diagnostics
-/// (diagnose_sensor).
+/// (diagnose_sensor). `compared` (when given) is called with run.differences() once the
+/// latency and the correction uncertainty are done and their vectors released, before the
+/// misalignment (StreamOptions::compared).
 void complete_comparison(TrialRun& run, calibration::SampleStore samples,
                          const calibration::Alignment& alignment, const calibration::SurveyPropagation* propagation,
                          std::vector<double> speed, const io::SensorSection& options,
-                         const io::SoundingsSection& soundings);
+                         const io::SoundingsSection& soundings,
+                         const std::function<void(const calibration::Differences&)>& compared = {});
 
 }  // namespace attcal::trial::detail

@@ -298,12 +298,11 @@ class StreamedRun {
       solved_speed.reserve(out.solved.size());
       for (const std::size_t number : out.solved.number) solved_speed.push_back(speed[number - 1]);
     }
-    if (options_.compared) options_.compared(out.differences());
     const calibration::SurveyPropagation propagation{{}, out.attitude.geometry.survey_sigma_m, std::move(mean_)};
     try {
       // Its inputs read, the run's one source of an InputError is the spilled samples.
       detail::complete_comparison(out, std::move(samples_), alignment, &propagation, std::move(solved_speed),
-                                  *survey_.sensor, survey_.soundings);
+                                  *survey_.sensor, survey_.soundings, options_.compared);
     } catch (const InputError&) {
       throw SpillFailed{std::current_exception()};
     }

@@ -117,7 +117,7 @@ void expect_same_as_whole_file_run(const io::Survey& survey, bool handed_on = tr
   }
   expect_written_as_whole_file_run(survey, whole_trial, handed_on);
   {
-    // The compared epochs handed on before the diagnostics, once: the result's, where they stay.
+    // The compared epochs handed on while the diagnostics run, once: the result's, where they stay.
     StreamOptions o;
     int calls = 0;
     calibration::Differences seen;

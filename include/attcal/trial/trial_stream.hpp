@@ -49,12 +49,13 @@ struct StreamOptions {
   /// whole-file reading (above), the epochs handed on so far are not the run's: its result then
   /// keeps its epochs, epochs_handed_on empty.
   std::function<void(const attitude::EpochAttitude&)> epochs;
-  /// When set, called once on the calling thread when every solved epoch has been compared with
-  /// the sensor, before the diagnostics, with the run's compared epochs. They stay where they are
-  /// (the result's TrialRun::differences() views the same memory) and unchanged until the run
-  /// returns, so that work reading them may go on beside the diagnostics (comparison.csv,
-  /// stream_trial_into in outputs.hpp). A run handed on to the whole-file reading (above) does
-  /// not call it.
+  /// When set, called once on the calling thread with the run's compared epochs, while the
+  /// diagnostics run: once the latency and the correction uncertainty are done and their vectors
+  /// released (the largest of the run), before the misalignment. The compared epochs stay where
+  /// they are (the result's TrialRun::differences() views the same memory) and unchanged until
+  /// the run returns, so that work reading them may go on beside the rest of the diagnostics
+  /// (comparison.csv, stream_trial_into in outputs.hpp). A run handed on to the whole-file reading
+  /// (above) does not call it.
   std::function<void(const calibration::Differences&)> compared;
   /// Whether the sensor's samples wait for the diagnostics in an unnamed temporary file in the
   /// system's temporary folder (std::filesystem::temp_directory_path: TMPDIR, else /tmp;
