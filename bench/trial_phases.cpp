@@ -3,9 +3,9 @@
 // timed in its phases, wall clock and the process's CPU time for each:
 //   stream   reading, merging, solving (every core), aligning, attitude.csv written as the epochs
 //            are solved (stream_trial_into), until every input byte is read;
-//   finish   Tables 2 and 3, the latency, misalignment and correction-uncertainty diagnostics and
-//            the bins (two threads);
-//   outputs  comparison.csv, summary.json, report.md, report.html.
+//   finish   the latency, misalignment and correction-uncertainty diagnostics and the bins, with
+//            comparison.csv written beside the misalignment (stream_trial_into);
+//   outputs  summary.json, report.md and its figures, report.html.
 // Usage: trial_phases SURVEY.toml OUT_DIR
 
 #include <sys/resource.h>
