@@ -37,8 +37,9 @@ Eigen::Matrix3d random_covariance(std::mt19937& rng, double sd_m) {
 }
 
 /// num_epochs epochs with the first `antennas` antennas of Table 1 at random attitudes, noise
-/// drawn from the full covariance.
-std::vector<EpochObservations> make_epochs(int antennas, int num_epochs) {
+/// drawn from the full covariance; with survey_sigma_m > 0 the survey's covariance is
+/// survey_sigma_m^2 I instead, as a trial builds it.
+std::vector<EpochObservations> make_epochs(int antennas, int num_epochs, double survey_sigma_m = 0.0) {
   std::mt19937 rng(20130101);
   std::normal_distribution<double> gauss;
   std::uniform_real_distribution<double> angle(-0.2, 0.2), heading(-kPi, kPi);
@@ -54,7 +55,9 @@ std::vector<EpochObservations> make_epochs(int antennas, int num_epochs) {
       for (int j = 0; j < k; ++j) {
         obs.cov_ll_m2.block<3, 3>(3 * i, 3 * j) = position_cov[0] + (i == j ? position_cov[i + 1] : Eigen::Matrix3d::Zero());
       }
-      obs.cov_bf_m2.block<3, 3>(3 * i, 3 * i) = random_covariance(rng, 0.005);
+      obs.cov_bf_m2.block<3, 3>(3 * i, 3 * i) = survey_sigma_m > 0.0
+                                                     ? Eigen::Matrix3d(survey_sigma_m * survey_sigma_m * Eigen::Matrix3d::Identity())
+                                                     : random_covariance(rng, 0.005);
     }
     const Eigen::Matrix3d r = rotation_ll_to_bf({heading(rng), angle(rng), angle(rng)});
     auto standard_normal = [&] { return Eigen::VectorXd(Eigen::VectorXd::NullaryExpr(3 * k, [&] { return gauss(rng); })); };
@@ -70,8 +73,8 @@ std::vector<EpochObservations> make_epochs(int antennas, int num_epochs) {
 constexpr int kEpochs = 64;
 
 template <typename Solve>
-void run(benchmark::State& state, int antennas, Solve solve) {
-  const std::vector<EpochObservations> epochs = make_epochs(antennas, kEpochs);
+void run(benchmark::State& state, int antennas, Solve solve, double survey_sigma_m = 0.0) {
+  const std::vector<EpochObservations> epochs = make_epochs(antennas, kEpochs, survey_sigma_m);
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(solve(epochs[i]));
@@ -81,8 +84,8 @@ void run(benchmark::State& state, int antennas, Solve solve) {
 }
 
 /// Linearisations per epoch, averaged over the benchmark's epochs.
-double mean_iterations(int antennas) {
-  const std::vector<EpochObservations> epochs = make_epochs(antennas, kEpochs);
+double mean_iterations(int antennas, double survey_sigma_m = 0.0) {
+  const std::vector<EpochObservations> epochs = make_epochs(antennas, kEpochs, survey_sigma_m);
   double sum = 0.0;
   for (const EpochObservations& obs : epochs) sum += solve_gauss_helmert(obs).iterations;
   return sum / static_cast<double>(epochs.size());
@@ -93,6 +96,27 @@ void BM_GaussHelmert4FullCov(benchmark::State& state) {
   state.counters["iterations"] = mean_iterations(4);
 }
 BENCHMARK(BM_GaussHelmert4FullCov);
+
+void BM_GaussHelmert4Survey(benchmark::State& state) {
+  run(state, 4, [](const EpochObservations& obs) { return solve_gauss_helmert(obs); }, 0.005);
+  state.counters["iterations"] = mean_iterations(4, 0.005);
+}
+BENCHMARK(BM_GaussHelmert4Survey);
+
+// The sensitivity J = dx/db at the adjusted attitude (the trial's correction uncertainty), the
+// survey's covariance as a trial builds it.
+void BM_SurveySensitivity4(benchmark::State& state) {
+  const std::vector<EpochObservations> epochs = make_epochs(4, kEpochs, 0.005);
+  std::vector<PaperAngles> angles;
+  for (const EpochObservations& obs : epochs) angles.push_back(solve_gauss_helmert(obs).angles);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(bf_sensitivity(epochs[i], angles[i]));
+    i = (i + 1) % epochs.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SurveySensitivity4);
 
 void BM_GaussHelmert3(benchmark::State& state) {
   run(state, 3, [](const EpochObservations& obs) { return solve_gauss_helmert(obs); });

@@ -54,11 +54,14 @@ inline Eigen::MatrixXd baseline_covariance(const std::vector<Eigen::Matrix3d>& p
 /// A full correlated covariance for the LL baselines (positions with sd ll_sd_m, correlated
 /// through antenna 1 and within antennas) and one for the BF survey (sd bf_sd_m, correlated
 /// within antennas and, through a common 0.3 bf_sd_m error of the survey's origin, between them).
+/// With isotropic_survey the survey has bf_sd_m on every axis, uncorrelated within antennas (the
+/// common error kept): a covariance S (x) I_3, the form of a trial's sigma^2 I.
 struct FullCovariance {
   Eigen::MatrixXd ll_m2;
   Eigen::MatrixXd bf_m2;
 };
-inline FullCovariance full_covariance(std::mt19937& rng, int antennas, double ll_sd_m, double bf_sd_m) {
+inline FullCovariance full_covariance(std::mt19937& rng, int antennas, double ll_sd_m, double bf_sd_m,
+                                      bool isotropic_survey = false) {
   std::vector<Eigen::Matrix3d> position_cov;
   for (int a = 0; a < antennas; ++a) position_cov.push_back(correlated_covariance(rng, ll_sd_m));
   FullCovariance c;
@@ -70,7 +73,9 @@ inline FullCovariance full_covariance(std::mt19937& rng, int antennas, double ll
     for (Eigen::Index j = 0; j < k; ++j) {
       c.bf_m2.block<3, 3>(3 * i, 3 * j) = common_sd * common_sd * Eigen::Matrix3d::Identity();
     }
-    c.bf_m2.block<3, 3>(3 * i, 3 * i) += correlated_covariance(rng, bf_sd_m);
+    c.bf_m2.block<3, 3>(3 * i, 3 * i) +=
+        isotropic_survey ? Eigen::Matrix3d(bf_sd_m * bf_sd_m * Eigen::Matrix3d::Identity())
+                         : correlated_covariance(rng, bf_sd_m);
   }
   return c;
 }

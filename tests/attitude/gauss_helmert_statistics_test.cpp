@@ -173,28 +173,33 @@ TEST(GaussHelmertDataSnooping, StatisticIsTheDecreaseOfTheObjectiveUnderTheAlter
   // here by brute-force minimisation of both. The adjustment's T_j comes from the linearisation
   // at the H0 solution, so the two differ by the model's nonlinearity, of the order of
   // max |v| / min |l| (residual over baseline length) relative: ~1e-3 here.
+  // Both forms of the survey's covariance: a general one, and S (x) I_3 (equal standard deviations
+  // on the three axes, the form a trial builds).
   std::mt19937 rng(77);
-  const testing::FullCovariance cov = full_covariance(rng, 4, 2e-3, 5e-3);
-  const EpochObservations truth = noiseless_epoch(kTruth, table1_bf(4), cov.ll_m2, cov.bf_m2);
-  for (int planted = 0; planted < 4; ++planted) {
-    // An 8 mm blunder, a few sigma: the largest statistic belongs to a definite antenna.
-    const EpochObservations obs = with_blunder(with_noise(truth, rng), {planted, false, Eigen::Vector3d(0.008, -0.004, 0.0)});
-    const GaussHelmertSolution s = solve_gauss_helmert(obs);
-    ASSERT_TRUE(s.ok() && s.outlier.has_value());
-    const double j0 = testing::BruteForceAdjustment(obs).minimise(kTruth).objective;
-    EXPECT_NEAR(j0, s.vtpv, 1e-6 * j0);
-    int best = -1;
-    double best_t = -1.0;
-    for (int antenna = 0; antenna < 4; ++antenna) {
-      const double t = j0 - testing::BruteForceAdjustment(obs, {antenna}).minimise(kTruth).objective;
-      if (t > best_t) {
-        best_t = t;
-        best = antenna;
+  for (const bool isotropic_survey : {false, true}) {
+    const testing::FullCovariance cov = full_covariance(rng, 4, 2e-3, 5e-3, isotropic_survey);
+    const EpochObservations truth = noiseless_epoch(kTruth, table1_bf(4), cov.ll_m2, cov.bf_m2);
+    for (int planted = 0; planted < 4; ++planted) {
+      // An 8 mm blunder, a few sigma: the largest statistic belongs to a definite antenna.
+      const EpochObservations obs = with_blunder(with_noise(truth, rng), {planted, false, Eigen::Vector3d(0.008, -0.004, 0.0)});
+      const GaussHelmertSolution s = solve_gauss_helmert(obs);
+      ASSERT_TRUE(s.ok() && s.outlier.has_value());
+      const double j0 = testing::BruteForceAdjustment(obs).minimise(kTruth).objective;
+      EXPECT_NEAR(j0, s.vtpv, 1e-6 * j0);
+      int best = -1;
+      double best_t = -1.0;
+      for (int antenna = 0; antenna < 4; ++antenna) {
+        const double t = j0 - testing::BruteForceAdjustment(obs, {antenna}).minimise(kTruth).objective;
+        if (t > best_t) {
+          best_t = t;
+          best = antenna;
+        }
       }
+      const double nonlinearity = s.residuals_m.cwiseAbs().maxCoeff() / table1_bf(4).colwise().norm().minCoeff();
+      EXPECT_EQ(s.outlier->antenna, best);
+      EXPECT_NEAR(s.outlier->statistic, best_t, 10.0 * nonlinearity * best_t)
+          << "planted on antenna " << planted + 1 << ", isotropic survey " << isotropic_survey;
     }
-    const double nonlinearity = s.residuals_m.cwiseAbs().maxCoeff() / table1_bf(4).colwise().norm().minCoeff();
-    EXPECT_EQ(s.outlier->antenna, best);
-    EXPECT_NEAR(s.outlier->statistic, best_t, 10.0 * nonlinearity * best_t) << "planted on antenna " << planted + 1;
   }
 }
 

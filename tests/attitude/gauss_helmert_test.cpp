@@ -105,6 +105,7 @@ struct BruteForceCase {
   PaperAngles truth;
   double ll_sd_m;  // per-coordinate sd of the antenna positions
   double bf_sd_m;  // per-coordinate sd of the survey
+  bool isotropic_survey = false;  // the survey's covariance S (x) I_3 (full_covariance)
 };
 
 // The adjustment stops at |dx| < 1e-10 rad (2e-5"), the reference at |dz| < 1e-13: both sit on
@@ -116,7 +117,8 @@ constexpr double kSameMinimumArcsec = 1e-4;
 
 void PrintTo(const BruteForceCase& c, std::ostream* os) {
   *os << c.antennas << " antennas at h, p, r = " << rad_to_deg(c.truth.h_rad) << ", " << rad_to_deg(c.truth.p_rad) << ", "
-      << rad_to_deg(c.truth.r_rad) << " deg, sd " << c.ll_sd_m << " m (LL), " << c.bf_sd_m << " m (BF)";
+      << rad_to_deg(c.truth.r_rad) << " deg, sd " << c.ll_sd_m << " m (LL), " << c.bf_sd_m << " m (BF"
+      << (c.isotropic_survey ? ", isotropic)" : ")");
 }
 
 class GaussHelmertBruteForce : public ::testing::TestWithParam<BruteForceCase> {};
@@ -125,7 +127,7 @@ TEST_P(GaussHelmertBruteForce, EqualsTheMinimumOfTheWeightedObjective) {
   const BruteForceCase& c = GetParam();
   std::mt19937 rng(static_cast<unsigned>(1000 * c.antennas + 17));
   for (int trial = 0; trial < 5; ++trial) {
-    const testing::FullCovariance cov = full_covariance(rng, c.antennas, c.ll_sd_m, c.bf_sd_m);
+    const testing::FullCovariance cov = full_covariance(rng, c.antennas, c.ll_sd_m, c.bf_sd_m, c.isotropic_survey);
     const EpochObservations obs = with_noise(noiseless_epoch(c.truth, table1_bf(c.antennas), cov.ll_m2, cov.bf_m2), rng);
     const GaussHelmertSolution gh = solve_gauss_helmert(obs);
     ASSERT_TRUE(gh.ok()) << to_string(gh.rejection) << ", " << to_string(gh.termination);
@@ -158,7 +160,15 @@ INSTANTIATE_TEST_SUITE_P(
                       BruteForceCase{4, degrees(-179.999, 5, 5), 2e-3, 5e-3},
                       BruteForceCase{4, degrees(45, 80, 10), 2e-3, 5e-3},  // steep pitch
                       BruteForceCase{4, degrees(45, -80, -10), 2e-3, 5e-3},
-                      BruteForceCase{3, degrees(170, -80, 60), 2e-3, 5e-3}));
+                      BruteForceCase{3, degrees(170, -80, 60), 2e-3, 5e-3},
+                      // The survey's covariance S (x) I_3, as a trial builds it (sigma^2 I and a
+                      // common error of the origin).
+                      BruteForceCase{4, degrees(-30, 1, 2), 2e-3, 5e-3, true},
+                      BruteForceCase{3, degrees(-30, 1, 2), 2e-3, 5e-3, true},
+                      BruteForceCase{5, degrees(120, -4, 7), 2e-3, 5e-3, true},
+                      BruteForceCase{6, degrees(-75, 3, -5), 2e-3, 5e-3, true},
+                      BruteForceCase{4, degrees(-30, 1, 2), 2e-2, 1e-2, true},
+                      BruteForceCase{4, degrees(45, 80, 10), 2e-3, 5e-3, true}));
 
 // method.md, "A reproduction figure": Table 1, 1 mm isotropic on every LL and BF coordinate,
 // independent between antennas, h = -30 deg, p = 1 deg, r = 2 deg: 10.0", 16.7", 16.0".

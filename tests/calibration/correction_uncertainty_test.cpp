@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "attcal/attitude/gauss_helmert.hpp"
@@ -69,14 +70,16 @@ TEST(CorrectionUncertainty, CombinesInQuadratureAndCentresTheInterval) {
 
 TEST(SurveySensitivity, IsTheDerivativeOfTheAdjustedAttitudeByTheBfCoordinates) {
   // Paper geometry, an attitude away from level, anisotropic correlated GNSS covariance; three,
-  // four and six antennas (the adjustment's sizes fixed at compile time and a dynamic one).
+  // four and six antennas (the adjustment's sizes fixed at compile time and a dynamic one); a
+  // survey of sigma^2 I, as a trial builds it, and an anisotropic one correlated between antennas.
   const attitude::PaperAngles truth{deg_to_rad(-30.0), deg_to_rad(3.0), deg_to_rad(-5.0)};
   const Eigen::Matrix3d r = attitude::rotation_ll_to_bf(truth);
   Eigen::Matrix3Xd bf_all(3, 5);
   bf_all << 0.1993, 15.0519, 14.8971, 7.5, -3.0,  //
       14.3875, 0.1483, 14.2538, 20.0, 6.0,        //
       -0.0024, -0.1075, 0.8699, 1.5, -0.4;
-  for (const Eigen::Index baselines : {2, 3, 5}) {
+  for (const auto& [baselines, isotropic_survey] : {std::pair<Eigen::Index, bool>{2, true}, {3, true}, {5, true},
+                                                      {2, false}, {3, false}, {5, false}}) {
     attitude::EpochObservations obs;
     obs.bf_m = bf_all.leftCols(baselines);
     obs.ll_m = r.transpose() * obs.bf_m;
@@ -89,6 +92,13 @@ TEST(SurveySensitivity, IsTheDerivativeOfTheAdjustedAttitudeByTheBfCoordinates) 
       obs.cov_ll_m2.block(3 * i, 3 * i, 3, 3) += c1 * (1.0 + static_cast<double>(i));
     }
     obs.cov_bf_m2 = Eigen::MatrixXd::Identity(rows, rows) * 25e-6;
+    if (!isotropic_survey) {
+      for (Eigen::Index i = 0; i < baselines; ++i) {
+        for (Eigen::Index j = 0; j < baselines; ++j) obs.cov_bf_m2.block(3 * i, 3 * j, 3, 3).diagonal().array() += 4e-6;
+        obs.cov_bf_m2.block(3 * i, 3 * i, 3, 3).diagonal() += Eigen::Vector3d(0.0, 16e-6, 30e-6);
+        obs.cov_bf_m2(3 * i, 3 * i + 1) = obs.cov_bf_m2(3 * i + 1, 3 * i) = 5e-6;
+      }
+    }
     const attitude::GaussHelmertSolution base = attitude::solve_gauss_helmert(obs);
     ASSERT_TRUE(base.ok());
     const Eigen::MatrixXd j = survey_sensitivity(obs, base.angles);
@@ -104,7 +114,8 @@ TEST(SurveySensitivity, IsTheDerivativeOfTheAdjustedAttitudeByTheBfCoordinates) 
       Eigen::Vector3d numeric = (xp - xm) / (2.0 * step);
       numeric[0] *= -1.0;  // marine heading
       // Central difference of a smooth function: error O(step^2), far below 1e-4 rad/m (~ 0.2"/cm).
-      EXPECT_LT((j.col(c) - numeric).norm(), 1e-4) << baselines << " baselines, column " << c << ": "
+      EXPECT_LT((j.col(c) - numeric).norm(), 1e-4) << baselines << " baselines, isotropic survey " << isotropic_survey
+                                                    << ", column " << c << ": "
                                                     << j.col(c).transpose() << " against " << numeric.transpose();
     }
   }
