@@ -8,8 +8,9 @@ For a survey of RTKLIB llh .pos files and a logger-tagged $PSXN,23 sensor log (w
 `attcal simulate` writes by default): the positions read with np.loadtxt, taken to ECEF and to the
 ENU frame at antenna 1 with pymap3d, the epochs where every antenna has a fixed solution matched
 by time, the attitude of all of them at once from a batched SVD (Wahba's problem, equal weights, no
-covariance, no outlier test), the sensor read with np.genfromtxt, put on GPST, interpolated at the
-epochs with np.interp (heading unwrapped; not across gaps over max_gap_s), and the sensor - GNSS
+covariance, no outlier test), the sensor's lines checked against their NMEA checksums with
+vectorised byte operations and read with np.loadtxt, put on GPST, interpolated at the epochs with
+np.interp (heading unwrapped; not across gaps over max_gap_s), and the sensor - GNSS
 differences reduced to the paper's Table 3 (mean, std, rmse per angle), printed in arc seconds.
 It writes no files. Angles as attcal's (docs/conventions.md): heading clockwise from north, pitch
 bow up, roll starboard down; body frame x starboard, y forward, z up.
