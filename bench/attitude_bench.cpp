@@ -103,21 +103,6 @@ void BM_GaussHelmert4Survey(benchmark::State& state) {
 }
 BENCHMARK(BM_GaussHelmert4Survey);
 
-// The sensitivity J = dx/db at the adjusted attitude (the trial's correction uncertainty), the
-// survey's covariance as a trial builds it.
-void BM_SurveySensitivity4(benchmark::State& state) {
-  const std::vector<EpochObservations> epochs = make_epochs(4, kEpochs, 0.005);
-  std::vector<PaperAngles> angles;
-  for (const EpochObservations& obs : epochs) angles.push_back(solve_gauss_helmert(obs).angles);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(bf_sensitivity(epochs[i], angles[i]));
-    i = (i + 1) % epochs.size();
-  }
-  state.SetItemsProcessed(state.iterations());
-}
-BENCHMARK(BM_SurveySensitivity4);
-
 void BM_GaussHelmert3(benchmark::State& state) {
   run(state, 3, [](const EpochObservations& obs) { return solve_gauss_helmert(obs); });
   state.counters["iterations"] = mean_iterations(3);

@@ -1,3 +1,3 @@
 attcal_module(attitude
-  SOURCES closed_form.cpp conventions.cpp direct_solution.cpp bf_sensitivity.cpp fixed_epoch.cpp gauss_helmert.cpp rejection.cpp
+  SOURCES closed_form.cpp conventions.cpp direct_solution.cpp fixed_epoch.cpp gauss_helmert.cpp rejection.cpp
   DEPS attcal::core attcal::time Eigen3::Eigen)

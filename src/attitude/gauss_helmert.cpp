@@ -165,11 +165,12 @@ GaussHelmertSolution adjust(const internal::FixedEpoch<K>& epoch, const GaussHel
   s.global_test.dof = s.redundancy;
   s.global_test.critical = critical_value(1.0 - options.significance, s.redundancy);
   s.global_test.passed = s.vtpv <= s.global_test.critical;
+  Eigen::Matrix<double, D, 3> g = white_aw.template leftCols<3>();  // G = M^-1 A = L^-T A'
+  internal::backward_substitute(m, &g);
+  s.bf_sensitivity.noalias() = n_inverse * g.transpose();  // J = N^-1 G^T (M symmetric)
   if (k >= 3) {
     MatD l_inverse = MatD::Identity(rows, rows);
     internal::forward_substitute(m, &l_inverse);
-    Eigen::Matrix<double, D, 3> g = white_aw.template leftCols<3>();  // G = M^-1 A = L^-T A'
-    internal::backward_substitute(m, &g);
     s.outlier = snoop(l_inverse, g, s.covariance_rad2, correlates, options.outlier_significance);
   }
   return s;

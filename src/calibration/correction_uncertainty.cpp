@@ -47,8 +47,8 @@ AngleUncertainty correction_uncertainty(std::span<const double> d, std::span<con
   return u;
 }
 
-Eigen::MatrixXd survey_sensitivity(const attitude::EpochObservations& obs, const attitude::PaperAngles& angles) {
-  Eigen::MatrixXd j = attitude::bf_sensitivity(obs, angles);
+Eigen::MatrixXd survey_sensitivity(const attitude::GaussHelmertSolution& solution) {
+  Eigen::MatrixXd j = solution.bf_sensitivity;
   j.row(0) *= -1.0;  // marine heading = -h
   return j;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "attcal/calibration/correction_uncertainty.hpp"
 #include "attcal/trial/epoch_observations.hpp"
 
 namespace attcal::trial {
@@ -24,7 +25,7 @@ attitude::EpochAttitude rejected(const GnssEpoch& epoch, std::string_view why, i
 }  // namespace
 
 attitude::EpochAttitude solve_epoch(const GnssEpoch& epoch, const AntennaGeometry& geometry,
-                                    const SolveOptions& options, AdjustedObservations* adjusted) {
+                                    const SolveOptions& options, FinalAdjustment* adjusted) {
   if (epoch.antenna[0] == nullptr) return rejected(epoch, kAntenna1Missing, 0);
   if (!good_enough(epoch.antenna[0], options.min_quality)) return rejected(epoch, kAntenna1BelowQuality, 0);
 
@@ -37,7 +38,7 @@ attitude::EpochAttitude solve_epoch(const GnssEpoch& epoch, const AntennaGeometr
     const int n = static_cast<int>(use.size());
     if (n < 3) return rejected(epoch, kTooFewAntennas, n);
     geodesy::Geodetic antenna1;
-    attitude::EpochObservations observations =
+    const attitude::EpochObservations observations =
         epoch_observations(epoch, use, geometry, options.covariance, adjusted != nullptr ? &antenna1 : nullptr);
     const attitude::GaussHelmertSolution s = attitude::solve_gauss_helmert(observations, options.adjustment);
     // A rejection names its reason; an adjustment that stopped without converging (maximum
@@ -65,7 +66,7 @@ attitude::EpochAttitude solve_epoch(const GnssEpoch& epoch, const AntennaGeometr
     out.global_test_passed = s.global_test.passed;
     out.antennas = n;
     out.excluded_antenna = excluded;
-    if (adjusted != nullptr) *adjusted = {std::move(observations), std::move(use), antenna1};
+    if (adjusted != nullptr) *adjusted = {calibration::survey_sensitivity(s), std::move(use), antenna1};
     return out;
   }
 }

@@ -6,7 +6,6 @@
 #include "attcal/time/leap_seconds.hpp"
 #include "attcal/trial/accounting.hpp"
 #include "attcal/trial/epoch_assembly.hpp"
-#include "attcal/trial/epoch_observations.hpp"
 #include "attcal/trial/raw_gnss.hpp"
 #include "trial_steps.hpp"
 
@@ -68,11 +67,11 @@ void SolvedEpochs::reserve(std::size_t epochs) {
 
 namespace detail {
 
-Eigen::MatrixXd epoch_survey_sensitivity(const AdjustedObservations& adjusted, const attitude::EpochAttitude& e,
+Eigen::MatrixXd epoch_survey_sensitivity(const FinalAdjustment& adjusted, const attitude::EpochAttitude& e,
                                          std::size_t antennas) {
   const std::vector<std::size_t>& use = adjusted.antennas;
   if (!as_adjusted(use, e)) return {};
-  Eigen::MatrixXd j = calibration::survey_sensitivity(adjusted.observations, attitude::to_paper(e.attitude));
+  const Eigen::MatrixXd& j = adjusted.survey_sensitivity;
   if (use.size() == antennas) return j;  // every antenna, in order: the columns are those of j
   Eigen::MatrixXd full = Eigen::MatrixXd::Zero(3, static_cast<Eigen::Index>(3 * (antennas - 1)));
   for (std::size_t p = 1; p < use.size(); ++p) {
@@ -83,16 +82,8 @@ Eigen::MatrixXd epoch_survey_sensitivity(const AdjustedObservations& adjusted, c
 
 Eigen::MatrixXd epoch_survey_sensitivity(const GnssEpoch& g, const attitude::EpochAttitude& e,
                                          const AntennaGeometry& geometry, const SolveOptions& solve) {
-  // The antennas solve_epoch used: those at min_quality, less the one data snooping removed.
-  AdjustedObservations adjusted;
-  for (std::size_t a = 0; a < g.antenna.size(); ++a) {
-    const io::PositionRecord* r = g.antenna[a];
-    if (r == nullptr || static_cast<int>(r->quality) > static_cast<int>(solve.min_quality)) continue;
-    if (!e.excluded_antenna.empty() && geometry.names[a] == e.excluded_antenna) continue;
-    adjusted.antennas.push_back(a);
-  }
-  if (!as_adjusted(adjusted.antennas, e)) return {};
-  adjusted.observations = epoch_observations(g, adjusted.antennas, geometry, solve.covariance);
+  FinalAdjustment adjusted;
+  if (!solve_epoch(g, geometry, solve, &adjusted).solved) return {};
   return epoch_survey_sensitivity(adjusted, e, geometry.bf_m.size());
 }
 

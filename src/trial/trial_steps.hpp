@@ -27,13 +27,13 @@ void count_epoch(AttitudeRun& run, const attitude::EpochAttitude& e, std::size_t
 /// Appends an epoch's attitude to the run and counts it.
 void add_epoch(AttitudeRun& run, attitude::EpochAttitude e);
 
-/// J (survey_sensitivities) of solved epoch `e` from what its adjustment was given, mapped onto
-/// the columns of `antennas` antennas; an empty matrix where antenna 1 is not the first used.
-Eigen::MatrixXd epoch_survey_sensitivity(const AdjustedObservations& adjusted, const attitude::EpochAttitude& e,
+/// J (survey_sensitivities) of solved epoch `e` from its final adjustment, mapped onto the
+/// columns of `antennas` antennas; an empty matrix where antenna 1 is not the first used.
+Eigen::MatrixXd epoch_survey_sensitivity(const FinalAdjustment& adjusted, const attitude::EpochAttitude& e,
                                          std::size_t antennas);
 
-/// J (survey_sensitivities) of solved epoch `e`, rebuilt from its assembled epoch `g`; an empty
-/// matrix where the antennas it used cannot be told.
+/// J (survey_sensitivities) of solved epoch `e`, from its assembled epoch `g` solved again as
+/// solve_epoch solved it; an empty matrix where that does not give `e`'s antennas.
 Eigen::MatrixXd epoch_survey_sensitivity(const GnssEpoch& g, const attitude::EpochAttitude& e,
                                          const AntennaGeometry& geometry, const SolveOptions& solve);
 

@@ -175,7 +175,7 @@ void solve_block(EpochBlock& b, const SolveSettings& s) {
   GnssEpoch g;
   g.antenna.resize(b.antennas);
   if (s.with_sensor) b.antenna1_lat_lon_deg.resize(n);
-  AdjustedObservations adjusted;
+  FinalAdjustment adjusted;
   for (std::size_t i = 0; i < n; ++i) {
     g.time = b.time[i];
     for (std::size_t a = 0; a < b.antennas; ++a) {

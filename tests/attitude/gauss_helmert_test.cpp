@@ -229,6 +229,33 @@ TEST(GaussHelmert, CovarianceIsSymmetricPositiveDefiniteAndScaleEquivariant) {
   EXPECT_ANGLE_NEAR(a.angles.h_rad, b.angles.h_rad, 1e-6);
 }
 
+TEST(GaussHelmert, TheSurveySensitivityIsTheSurveysShareOfTheCovariance) {
+  // From eq. 19 with w = R l - b: dx/db = J = N^-1 A^T M^-1 and dx/dl = J_l = -J Rb, so that
+  // J_l C_l J_l^T + J C_b J^T = N^-1 A^T M^-1 (Rb C_l Rb^T + C_b) M^-1 A N^-1 = N^-1. J belongs to
+  // the linearisation covariance_rad2 comes from, whose rotation is the final one but for the
+  // last step (|dx| < 1e-10 rad): Rb from the reported angles leaves 1e-10 relative, 1e-8 bounds it.
+  std::mt19937 rng(12);
+  for (const int antennas : {3, 4, 6}) {
+    for (const bool isotropic_survey : {false, true}) {
+      const testing::FullCovariance cov = full_covariance(rng, antennas, 2e-3, 5e-3, isotropic_survey);
+      const EpochObservations obs =
+          with_noise(noiseless_epoch(degrees(-30, 3, -5), table1_bf(antennas), cov.ll_m2, cov.bf_m2), rng);
+      const GaussHelmertSolution s = solve_gauss_helmert(obs);
+      ASSERT_TRUE(s.ok());
+      const Eigen::Index rows = 3 * (antennas - 1);
+      ASSERT_EQ(s.bf_sensitivity.rows(), 3);
+      ASSERT_EQ(s.bf_sensitivity.cols(), rows);
+      const Eigen::Matrix3d r = rotation_ll_to_bf(s.angles);
+      Eigen::MatrixXd j_l(3, rows);
+      for (Eigen::Index k = 0; k < rows; k += 3) j_l.middleCols<3>(k) = -s.bf_sensitivity.middleCols<3>(k) * r;
+      const Eigen::Matrix3d shares =
+          j_l * cov.ll_m2 * j_l.transpose() + s.bf_sensitivity * cov.bf_m2 * s.bf_sensitivity.transpose();
+      EXPECT_LT((shares - s.covariance_rad2).norm(), 1e-8 * s.covariance_rad2.norm())
+          << antennas << " antennas, isotropic survey " << isotropic_survey;
+    }
+  }
+}
+
 TEST(GaussHelmert, TheDefaultToleranceLeavesTheFixedPointUnchanged) {
   // The convergence test's bound on the remaining distance holds: the angles are within the
   // default tolerance (1e-10 rad, 2e-5") of where an iteration run until |dx| < 1e-15 rad ends,

@@ -101,7 +101,7 @@ TEST(SurveySensitivity, IsTheDerivativeOfTheAdjustedAttitudeByTheBfCoordinates) 
     }
     const attitude::GaussHelmertSolution base = attitude::solve_gauss_helmert(obs);
     ASSERT_TRUE(base.ok());
-    const Eigen::MatrixXd j = survey_sensitivity(obs, base.angles);
+    const Eigen::MatrixXd j = survey_sensitivity(base);
     ASSERT_EQ(j.rows(), 3);
     ASSERT_EQ(j.cols(), rows);
     const double step = 1e-5;  // m

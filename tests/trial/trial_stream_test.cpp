@@ -127,7 +127,9 @@ void expect_same_as_whole_file_run(const io::Survey& survey, bool handed_on = tr
     };
     const TrialRun r = stream_trial(survey, o);
     EXPECT_EQ(calls, handed_on ? 1 : 0);
-    if (handed_on) EXPECT_EQ(report::comparison_csv(seen), report::comparison_csv(r.differences()));
+    if (handed_on) {
+      EXPECT_EQ(report::comparison_csv(seen), report::comparison_csv(r.differences()));
+    }
   }
   const AttitudeRun whole = run_attitude(survey);
   const AttitudeRun streamed = stream_attitude(survey);

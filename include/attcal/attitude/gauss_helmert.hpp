@@ -159,6 +159,13 @@ struct GaussHelmertSolution {
   double variance_factor = 0;  ///< a-posteriori sigma0^2 = vtpv / redundancy
   GlobalTest global_test;
   std::optional<OutlierTest> outlier;  ///< present when n >= 4 and the solution is reported
+  /// dx/db, the survey sensitivity: how the adjusted angles (paper convention) move with the BF
+  /// coordinates, to first order, J = N^-1 A^T M^-1 (eq. 19 with dw/db = -I) of the last
+  /// linearisation, the one covariance_rad2 comes from; rad/m, 3 x 3(n-1), columns in the
+  /// stacking order of obs.bf_m. With J_l = dx/dl = -J Rb the l's share,
+  /// J_l C_l J_l^T + J C_b J^T = N^-1: J C_b J^T is the survey's part of covariance_rad2. Empty
+  /// unless the solution is reported.
+  Eigen::MatrixXd bf_sensitivity;
 
   /// Solved and converged.
   bool ok() const { return rejection == Rejection::none && termination == Termination::converged; }
@@ -168,16 +175,8 @@ struct GaussHelmertSolution {
 /// started from solve_closed_form. options must be valid (IsValid), a precondition.
 GaussHelmertSolution solve_gauss_helmert(const EpochObservations& obs, const GaussHelmertOptions& options = {});
 
-/// dx/db: how the adjusted angles (paper convention) move with the BF coordinates, to first order,
-/// J = N^-1 A^T M^-1 (eq. 19 with dw/db = -I), evaluated at `angles` and the observed l's
-/// (eq. 12, 16); rad/m, 3 x 3(n-1), columns in the stacking order of obs.bf_m. Meant for an epoch
-/// the adjustment solved (M positive definite); all NaN where M is not numerically positive
-/// definite.
-Eigen::MatrixXd bf_sensitivity(const EpochObservations& obs, const PaperAngles& angles);
-
 /// The condition equations linearised at (x, L) = (angles, ll_m, bf_m), as the adjustment
-/// evaluates them (eq. 11-14): the adjustment's own design and M (and bf_sensitivity's) in
-/// dynamic-size matrices, with B written out, for tests to check them against.
+/// evaluates them (eq. 11-14): the adjustment's own design and M in dynamic-size matrices, with B written out, for tests to check them against.
 struct ConditionLinearization {
   Eigen::VectorXd misclosure_m;  ///< f(x, L) = R l_i - b_i stacked by baseline, m (3(n-1))
   Eigen::MatrixXd a;             ///< df/dx, 3(n-1) x 3, columns (h, p, r), m/rad (eq. 12)

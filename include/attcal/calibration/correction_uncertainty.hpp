@@ -38,8 +38,7 @@
 #include <limits>
 #include <span>
 
-#include "attcal/attitude/conventions.hpp"
-#include "attcal/attitude/observations.hpp"
+#include "attcal/attitude/gauss_helmert.hpp"
 #include "attcal/calibration/autocorrelation.hpp"
 
 namespace attcal::calibration {
@@ -71,9 +70,9 @@ AngleUncertainty correction_uncertainty(std::span<const double> differences, std
 /// for nu >= 3 (1.2e-3 at 3, 1e-5 at 10); the exact values at nu <= 1 (12.706) and nu <= 2 (4.303).
 double student_t_975(double nu);
 
-/// J = d(marine heading, pitch, roll) / d(b) for one epoch's observations at its adjusted
-/// attitude (paper angles), rad/m: 3 x 3(n-1), columns in the order of obs.bf_m's stacking
-/// (attitude::bf_sensitivity, its heading row's sign turned to the marine convention).
-Eigen::MatrixXd survey_sensitivity(const attitude::EpochObservations& obs, const attitude::PaperAngles& angles);
+/// J = d(marine heading, pitch, roll) / d(b) of one epoch's adjustment, rad/m: 3 x 3(n-1),
+/// columns in the order of its bf_m's stacking (GaussHelmertSolution::bf_sensitivity, its heading
+/// row's sign turned to the marine convention).
+Eigen::MatrixXd survey_sensitivity(const attitude::GaussHelmertSolution& solution);
 
 }  // namespace attcal::calibration

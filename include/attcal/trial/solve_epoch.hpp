@@ -42,18 +42,19 @@ inline constexpr std::string_view kTooFewAntennas = "fewer than 3 antennas at mi
 inline constexpr std::string_view kNotConverged = "adjustment did not converge";
 inline constexpr std::string_view kAntenna1Outlier = "antenna 1 rejected by data snooping";
 
-/// What a solved epoch's final adjustment was given: its observations and the antennas they came
-/// from (indices into GnssEpoch::antenna, antenna 1 first), for the survey sensitivity, and
-/// antenna 1's geodetic position (the LL frame's origin), for the track.
-struct AdjustedObservations {
-  attitude::EpochObservations observations;
+/// What a solved epoch's final adjustment gives beyond its EpochAttitude: the survey sensitivity
+/// (calibration::survey_sensitivity: marine angles, rad/m, a column per BF coordinate of the
+/// antennas used but antenna 1) and those antennas (indices into GnssEpoch::antenna, antenna 1
+/// first), and antenna 1's geodetic position (the LL frame's origin), for the track.
+struct FinalAdjustment {
+  Eigen::MatrixXd survey_sensitivity;
   std::vector<std::size_t> antennas;
   geodesy::Geodetic antenna1;
 };
 
 /// The attitude of one epoch, or the reason it has none. When `adjusted` is given and the epoch
-/// is solved, it receives the final adjustment's observations.
+/// is solved, it receives what the final adjustment gives beyond the attitude.
 attitude::EpochAttitude solve_epoch(const GnssEpoch& epoch, const AntennaGeometry& geometry,
-                                    const SolveOptions& options, AdjustedObservations* adjusted = nullptr);
+                                    const SolveOptions& options, FinalAdjustment* adjusted = nullptr);
 
 }  // namespace attcal::trial

@@ -96,9 +96,10 @@ TrialRun compare_sensor(AttitudeRun attitude, io::SensorLog sensor, const io::Se
                         const io::SoundingsSection& soundings = {});
 
 /// Per solved epoch of `run` (in order), J = d(marine attitude)/d(BF coordinates of antennas
-/// 2..n), rad/m (calibration::survey_sensitivity), mapped onto all antennas but the first; an
-/// empty matrix where the epoch cannot be rebuilt. Needs the run's epochs and position records
-/// (a whole-file run's): none for a run that handed its epochs on.
+/// 2..n), rad/m (calibration::survey_sensitivity), mapped onto all antennas but the first, from
+/// each epoch's adjustment done again from its position records; an empty matrix where the epoch
+/// cannot be rebuilt. Needs the run's epochs and position records (a whole-file run's): none for
+/// a run that handed its epochs on.
 std::vector<Eigen::MatrixXd> survey_sensitivities(const AttitudeRun& run, const SurveyErrorModel& model);
 
 }  // namespace attcal::trial
