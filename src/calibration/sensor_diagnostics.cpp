@@ -92,14 +92,19 @@ CorrectionUncertainty uncertainty_at(DifferenceColumns at_configured, std::span<
 }  // namespace
 
 void SensitivityMean::add(const Eigen::MatrixXd& j, const Eigen::Vector3d& difference) {
+  if (j.size() != 0 && sum_.size() == 0) sum_.setZero(3, j.cols());
+  if (j.size() != 0 && !difference.hasNaN() && !unknown_[0] && !unknown_[1] && !unknown_[2]) {
+    sum_ += j;  // every angle's row at once, the common case
+    for (std::size_t& n : n_) ++n;
+    return;
+  }
   for (int a = 0; a < 3; ++a) {
     if (std::isnan(difference[a]) || unknown_[a]) continue;
     if (j.size() == 0) {
       unknown_[a] = true;
       continue;
     }
-    if (n_[a] == 0) sum_[a] = Eigen::RowVectorXd::Zero(j.cols());
-    sum_[a] += j.row(a);
+    sum_.row(a) += j.row(a);
     ++n_[a];
   }
 }
@@ -107,7 +112,7 @@ void SensitivityMean::add(const Eigen::MatrixXd& j, const Eigen::Vector3d& diffe
 // sigma |Jbar_a|, Jbar_a the mean of the rows over the epochs where that difference is present.
 double SensitivityMean::systematic_sd(int a, double sigma_m) const {
   if (unknown_[a] || n_[a] == 0) return AngleUncertainty::kNaN;
-  return sigma_m * (sum_[a] / static_cast<double>(n_[a])).norm();
+  return sigma_m * (sum_.row(a) / static_cast<double>(n_[a])).norm();
 }
 
 SensorDiagnostics diagnose_sensor(const GnssSeries& series, SampleStore sensor, const AlignOptions& configured,

@@ -1,18 +1,21 @@
 // SPDX-License-Identifier: MIT
 // Correction uncertainty: Student's t points against tables, the random part of correlated
-// differences against the scatter of many independent means, and the survey sensitivity
-// J = dx/db against re-solving the Gauss-Helmert adjustment with perturbed BF coordinates.
+// differences against the scatter of many independent means, the survey sensitivity J = dx/db
+// against re-solving the Gauss-Helmert adjustment with perturbed BF coordinates, and the mean
+// of J that the systematic part uses against means formed angle by angle.
 
 #include "attcal/calibration/correction_uncertainty.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <utility>
 #include <vector>
 
 #include "attcal/attitude/gauss_helmert.hpp"
+#include "attcal/calibration/sensor_diagnostics.hpp"
 #include "attcal/core/angle.hpp"
 
 namespace attcal::calibration {
@@ -119,6 +122,39 @@ TEST(SurveySensitivity, IsTheDerivativeOfTheAdjustedAttitudeByTheBfCoordinates) 
                                                     << j.col(c).transpose() << " against " << numeric.transpose();
     }
   }
+}
+
+TEST(SensitivityMean, IsEachAnglesMeanRowOverTheEpochsWhereItsDifferenceIsPresent) {
+  // Against the means formed angle by angle: epochs with every difference present, epochs with
+  // some absent, and one epoch without J, which makes the angles it has a difference for unknown.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Eigen::MatrixXd> j;
+  std::vector<Eigen::Vector3d> d;
+  for (int k = 0; k < 40; ++k) {
+    j.push_back(Eigen::MatrixXd::NullaryExpr(3, 6, [&] { return u(rng); }));
+    d.emplace_back(k % 3 == 0 ? nan : u(rng), k % 5 == 0 ? nan : u(rng), u(rng));
+  }
+  const double sigma_m = 0.004;
+  SensitivityMean mean;
+  for (std::size_t k = 0; k < j.size(); ++k) mean.add(j[k], d[k]);
+  for (int a = 0; a < 3; ++a) {
+    Eigen::RowVectorXd sum = Eigen::RowVectorXd::Zero(6);
+    int n = 0;
+    for (std::size_t k = 0; k < j.size(); ++k) {
+      if (std::isnan(d[k][a])) continue;
+      sum += j[k].row(a);
+      ++n;
+    }
+    // The same sums in the same order: equal but for the norm's rounding.
+    EXPECT_NEAR(mean.systematic_sd(a, sigma_m), sigma_m * (sum / n).norm(), 1e-15) << "angle " << a;
+  }
+  mean.add(Eigen::MatrixXd(), Eigen::Vector3d(nan, u(rng), nan));
+  EXPECT_FALSE(std::isnan(mean.systematic_sd(0, sigma_m)));
+  EXPECT_TRUE(std::isnan(mean.systematic_sd(1, sigma_m)));
+  EXPECT_FALSE(std::isnan(mean.systematic_sd(2, sigma_m)));
+  EXPECT_TRUE(std::isnan(SensitivityMean().systematic_sd(0, sigma_m)));  // no epoch at all
 }
 
 }  // namespace

@@ -37,7 +37,7 @@ class SensitivityMean {
   double systematic_sd(int a, double sigma_m) const;
 
  private:
-  Eigen::RowVectorXd sum_[3];
+  Eigen::MatrixXd sum_;  // row a: the sum of the rows a added for angle a
   std::size_t n_[3] = {0, 0, 0};
   bool unknown_[3] = {false, false, false};
 };
