@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Private to the attitude module. The linearised condition equations of the Gauss-Helmert model
-// (gauss_helmert.hpp, eq. 11-16) as the adjustment and the sensitivity of its estimate form
-// them, for matrices of any size, fixed (FixedEpoch) or dynamic.
+// (gauss_helmert.hpp, eq. 11-16) as the adjustment forms them, for matrices of any size, fixed
+// (FixedEpoch) or dynamic.
 
 #include <Eigen/Core>
 

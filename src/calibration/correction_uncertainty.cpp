@@ -49,7 +49,7 @@ AngleUncertainty correction_uncertainty(std::span<const double> d, std::span<con
 
 Eigen::MatrixXd survey_sensitivity(const attitude::GaussHelmertSolution& solution) {
   Eigen::MatrixXd j = solution.bf_sensitivity;
-  j.row(0) *= -1.0;  // marine heading = -h
+  if (j.rows() == 3) j.row(0) *= -1.0;  // marine heading = -h
   return j;
 }
 

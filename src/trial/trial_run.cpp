@@ -83,7 +83,13 @@ Eigen::MatrixXd epoch_survey_sensitivity(const FinalAdjustment& adjusted, const 
 Eigen::MatrixXd epoch_survey_sensitivity(const GnssEpoch& g, const attitude::EpochAttitude& e,
                                          const AntennaGeometry& geometry, const SolveOptions& solve) {
   FinalAdjustment adjusted;
-  if (!solve_epoch(g, geometry, solve, &adjusted).solved) return {};
+  const attitude::EpochAttitude again = solve_epoch(g, geometry, solve, &adjusted);
+  // Options other than the run's could solve it otherwise: then its J is not e's.
+  if (!again.solved || again.antennas != e.antennas || again.excluded_antenna != e.excluded_antenna ||
+      again.attitude.heading_rad != e.attitude.heading_rad || again.attitude.pitch_rad != e.attitude.pitch_rad ||
+      again.attitude.roll_rad != e.attitude.roll_rad) {
+    return {};
+  }
   return epoch_survey_sensitivity(adjusted, e, geometry.bf_m.size());
 }
 

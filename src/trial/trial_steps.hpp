@@ -32,8 +32,9 @@ void add_epoch(AttitudeRun& run, attitude::EpochAttitude e);
 Eigen::MatrixXd epoch_survey_sensitivity(const FinalAdjustment& adjusted, const attitude::EpochAttitude& e,
                                          std::size_t antennas);
 
-/// J (survey_sensitivities) of solved epoch `e`, from its assembled epoch `g` solved again as
-/// solve_epoch solved it; an empty matrix where that does not give `e`'s antennas.
+/// J (survey_sensitivities) of solved epoch `e`, from its assembled epoch `g` solved again by
+/// solve_epoch with `solve`; an empty matrix where that does not give `e` again (its antennas,
+/// the one excluded, its attitude), as with options other than the run's.
 Eigen::MatrixXd epoch_survey_sensitivity(const GnssEpoch& g, const attitude::EpochAttitude& e,
                                          const AntennaGeometry& geometry, const SolveOptions& solve);
 

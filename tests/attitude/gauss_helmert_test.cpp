@@ -232,8 +232,9 @@ TEST(GaussHelmert, CovarianceIsSymmetricPositiveDefiniteAndScaleEquivariant) {
 TEST(GaussHelmert, TheSurveySensitivityIsTheSurveysShareOfTheCovariance) {
   // From eq. 19 with w = R l - b: dx/db = J = N^-1 A^T M^-1 and dx/dl = J_l = -J Rb, so that
   // J_l C_l J_l^T + J C_b J^T = N^-1 A^T M^-1 (Rb C_l Rb^T + C_b) M^-1 A N^-1 = N^-1. J belongs to
-  // the linearisation covariance_rad2 comes from, whose rotation is the final one but for the
-  // last step (|dx| < 1e-10 rad): Rb from the reported angles leaves 1e-10 relative, 1e-8 bounds it.
+  // the linearisation covariance_rad2 comes from, whose rotation is that of the iterate before
+  // the last step (up to 1e-8 rad; the angles of the same adjustment stopped one iteration
+  // earlier). The identity then holds to rounding: sums of ~40 products, 1e-12 relative bounds it.
   std::mt19937 rng(12);
   for (const int antennas : {3, 4, 6}) {
     for (const bool isotropic_survey : {false, true}) {
@@ -245,12 +246,17 @@ TEST(GaussHelmert, TheSurveySensitivityIsTheSurveysShareOfTheCovariance) {
       const Eigen::Index rows = 3 * (antennas - 1);
       ASSERT_EQ(s.bf_sensitivity.rows(), 3);
       ASSERT_EQ(s.bf_sensitivity.cols(), rows);
-      const Eigen::Matrix3d r = rotation_ll_to_bf(s.angles);
+      ASSERT_GE(s.iterations, 2);
+      GaussHelmertOptions one_fewer;
+      one_fewer.max_iterations = s.iterations - 1;
+      const GaussHelmertSolution before = solve_gauss_helmert(obs, one_fewer);
+      ASSERT_EQ(before.termination, Termination::max_iterations);
+      const Eigen::Matrix3d r = rotation_ll_to_bf(before.angles);
       Eigen::MatrixXd j_l(3, rows);
       for (Eigen::Index k = 0; k < rows; k += 3) j_l.middleCols<3>(k) = -s.bf_sensitivity.middleCols<3>(k) * r;
       const Eigen::Matrix3d shares =
           j_l * cov.ll_m2 * j_l.transpose() + s.bf_sensitivity * cov.bf_m2 * s.bf_sensitivity.transpose();
-      EXPECT_LT((shares - s.covariance_rad2).norm(), 1e-8 * s.covariance_rad2.norm())
+      EXPECT_LT((shares - s.covariance_rad2).norm(), 1e-12 * s.covariance_rad2.norm())
           << antennas << " antennas, isotropic survey " << isotropic_survey;
     }
   }

@@ -116,7 +116,9 @@ TEST(SurveySensitivity, IsTheDerivativeOfTheAdjustedAttitudeByTheBfCoordinates) 
       const Eigen::Vector3d xm = attitude::solve_gauss_helmert(minus).angles.vector();
       Eigen::Vector3d numeric = (xp - xm) / (2.0 * step);
       numeric[0] *= -1.0;  // marine heading
-      // Central difference of a smooth function: error O(step^2), far below 1e-4 rad/m (~ 0.2"/cm).
+      // Each solve stops within about 1e-10 rad of its fixed point (its tolerance), which over the
+      // 2e-5 m between them is up to a few 1e-5 rad/m; the central difference's own O(step^2)
+      // is far smaller. 1e-4 rad/m (~ 0.2"/cm) bounds both.
       EXPECT_LT((j.col(c) - numeric).norm(), 1e-4) << baselines << " baselines, isotropic survey " << isotropic_survey
                                                     << ", column " << c << ": "
                                                     << j.col(c).transpose() << " against " << numeric.transpose();

@@ -10,6 +10,7 @@
 #include "attcal/geodesy/local_level.hpp"
 #include "attcal/io/survey.hpp"
 #include "attcal/trial/epoch_observations.hpp"
+#include "attcal/trial/trial_run.hpp"
 #include "support/attitude_matchers.hpp"
 
 namespace attcal::trial {
@@ -208,6 +209,39 @@ TEST(AttitudeRun, BlunderedAntennaIsExcludedByDataSnooping) {
   EXPECT_EQ(run.epochs[4].excluded_antenna, "A3");
   EXPECT_EQ(run.epochs[4].antennas, 3);
   EXPECT_EQ(run.excluded_antennas.count("A3"), 1u);
+}
+
+TEST(AttitudeRun, SurveySensitivitiesFollowTheAntennasEachEpochWasSolvedWith) {
+  // survey_sensitivities solves each epoch again: with the run's options it gives every epoch
+  // its J, the excluded antenna's columns zero; with options that solve an epoch otherwise (no
+  // data snooping: four antennas instead of three) that epoch has none, the others the same J;
+  // with another covariance model (the same antennas, another attitude) no epoch has one.
+  Track t = make_track(100.0, 10, 0.002, 5);
+  t.logs[2].records[4].ecef_m += Eigen::Vector3d(0.06, -0.05, 0.04);  // A3 off by 9 cm
+  const AttitudeRun run = solve_attitude(t.logs, table1_geometry(), SolveOptions{}, 0.005);
+  ASSERT_EQ(run.epochs[4].excluded_antenna, "A3");
+  const std::vector<Eigen::MatrixXd> j = survey_sensitivities(run, {SolveOptions{}, 0.005});
+  ASSERT_EQ(j.size(), 10u);
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    ASSERT_EQ(j[i].rows(), 3) << "epoch " << i;
+    ASSERT_EQ(j[i].cols(), 9) << "epoch " << i;
+    // Columns 3-5 are A3's: zero where it was excluded, its sensitivity elsewhere.
+    EXPECT_EQ(j[i].middleCols<3>(3).isZero(0.0), i == 4) << "epoch " << i;
+  }
+  SolveOptions keep_all;
+  keep_all.exclude_outliers = false;
+  const std::vector<Eigen::MatrixXd> other = survey_sensitivities(run, {keep_all, 0.005});
+  ASSERT_EQ(other.size(), 10u);
+  for (std::size_t i = 0; i < other.size(); ++i) {
+    if (i == 4) {
+      EXPECT_EQ(other[i].size(), 0) << "solved with four antennas, not the run's three";
+    } else {
+      EXPECT_EQ(other[i], j[i]) << "epoch " << i;
+    }
+  }
+  SolveOptions block_diagonal;
+  block_diagonal.covariance = io::BaselineCovariance::independent;
+  for (const Eigen::MatrixXd& m : survey_sensitivities(run, {block_diagonal, 0.005})) EXPECT_EQ(m.size(), 0);
 }
 
 }  // namespace

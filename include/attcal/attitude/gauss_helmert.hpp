@@ -176,7 +176,8 @@ struct GaussHelmertSolution {
 GaussHelmertSolution solve_gauss_helmert(const EpochObservations& obs, const GaussHelmertOptions& options = {});
 
 /// The condition equations linearised at (x, L) = (angles, ll_m, bf_m), as the adjustment
-/// evaluates them (eq. 11-14): the adjustment's own design and M in dynamic-size matrices, with B written out, for tests to check them against.
+/// evaluates them (eq. 11-14): the adjustment's own design and M in dynamic-size matrices, with
+/// B written out, for tests to check them against.
 struct ConditionLinearization {
   Eigen::VectorXd misclosure_m;  ///< f(x, L) = R l_i - b_i stacked by baseline, m (3(n-1))
   Eigen::MatrixXd a;             ///< df/dx, 3(n-1) x 3, columns (h, p, r), m/rad (eq. 12)

@@ -13,7 +13,8 @@
 /// sigma_m^2 I, the survey file's sigma_m) that is the same at every epoch. Through the
 /// Gauss-Helmert adjustment (gauss_helmert.hpp) it moves epoch k's attitude by J_k delta_b with
 ///     J_k = d x / d b = N^-1 A^T M^-1     (from dx = -N^-1 A^T M^-1 w and d w / d b = -I),
-/// M = Rb C_l Rb^T + C_b, N = A^T M^-1 A, all at the epoch's solution; the heading row turned in
+/// M = Rb C_l Rb^T + C_b, N = A^T M^-1 A, all at the adjustment's last linearisation (A at its
+/// adjusted l's, the one its covariance comes from); the heading row turned in
 /// sign for the marine heading (= -h). The mean difference then carries -Jbar delta_b, Jbar
 /// the mean of J_k over the compared epochs, so
 ///     u_systematic^2 = (Jbar C_b Jbar^T)_aa.
@@ -71,8 +72,9 @@ AngleUncertainty correction_uncertainty(std::span<const double> differences, std
 double student_t_975(double nu);
 
 /// J = d(marine heading, pitch, roll) / d(b) of one epoch's adjustment, rad/m: 3 x 3(n-1),
-/// columns in the order of its bf_m's stacking (GaussHelmertSolution::bf_sensitivity, its heading
-/// row's sign turned to the marine convention).
+/// columns in the stacking order of the adjusted observations' bf_m
+/// (GaussHelmertSolution::bf_sensitivity, its heading row's sign turned to the marine
+/// convention); empty where the solution was not reported.
 Eigen::MatrixXd survey_sensitivity(const attitude::GaussHelmertSolution& solution);
 
 }  // namespace attcal::calibration

@@ -72,7 +72,7 @@ struct TrialRun {
 
 /// What compare_sensor needs to propagate the BF survey error into the corrections (the
 /// systematic part of correction_uncertainty.hpp): the estimator settings the attitude run was
-/// solved with, to rebuild each solved epoch's observations exactly.
+/// solved with, to solve each solved epoch again exactly as it was solved.
 struct SurveyErrorModel {
   SolveOptions solve;
   double max_time_offset_s = 0.005;  ///< the survey's gnss.max_time_offset_s, s
