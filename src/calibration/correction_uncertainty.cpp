@@ -47,10 +47,9 @@ AngleUncertainty correction_uncertainty(std::span<const double> d, std::span<con
   return u;
 }
 
-Eigen::MatrixXd survey_sensitivity(const attitude::GaussHelmertSolution& solution) {
-  Eigen::MatrixXd j = solution.bf_sensitivity;
-  if (j.rows() == 3) j.row(0) *= -1.0;  // marine heading = -h
-  return j;
+Eigen::MatrixXd survey_sensitivity(Eigen::MatrixXd bf_sensitivity) {
+  if (bf_sensitivity.rows() == 3) bf_sensitivity.row(0) *= -1.0;  // marine heading = -h
+  return bf_sensitivity;
 }
 
 }  // namespace attcal::calibration

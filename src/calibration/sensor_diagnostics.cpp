@@ -92,11 +92,13 @@ CorrectionUncertainty uncertainty_at(DifferenceColumns at_configured, std::span<
 }  // namespace
 
 void SensitivityMean::add(const Eigen::MatrixXd& j, const Eigen::Vector3d& difference) {
-  if (j.size() != 0 && sum_.size() == 0) sum_.setZero(3, j.cols());
-  if (j.size() != 0 && !difference.hasNaN() && !unknown_[0] && !unknown_[1] && !unknown_[2]) {
-    sum_ += j;  // every angle's row at once, the common case
-    for (std::size_t& n : n_) ++n;
-    return;
+  if (j.size() != 0) {
+    if (sum_.size() == 0) sum_.setZero(3, j.cols());
+    if (!difference.hasNaN()) {  // every angle's row at once, the common case (an unknown one stays unknown)
+      sum_ += j;
+      for (std::size_t& n : n_) ++n;
+      return;
+    }
   }
   for (int a = 0; a < 3; ++a) {
     if (std::isnan(difference[a]) || unknown_[a]) continue;

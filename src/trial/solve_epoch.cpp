@@ -40,7 +40,7 @@ attitude::EpochAttitude solve_epoch(const GnssEpoch& epoch, const AntennaGeometr
     geodesy::Geodetic antenna1;
     const attitude::EpochObservations observations =
         epoch_observations(epoch, use, geometry, options.covariance, adjusted != nullptr ? &antenna1 : nullptr);
-    const attitude::GaussHelmertSolution s = attitude::solve_gauss_helmert(observations, options.adjustment);
+    attitude::GaussHelmertSolution s = attitude::solve_gauss_helmert(observations, options.adjustment);
     // A rejection names its reason; an adjustment that stopped without converging (maximum
     // iterations, a non-finite iterate) has rejection none, so it must not take that text ("ok").
     if (s.rejection != attitude::Rejection::none) return rejected(epoch, attitude::to_string(s.rejection), n);
@@ -66,7 +66,9 @@ attitude::EpochAttitude solve_epoch(const GnssEpoch& epoch, const AntennaGeometr
     out.global_test_passed = s.global_test.passed;
     out.antennas = n;
     out.excluded_antenna = excluded;
-    if (adjusted != nullptr) *adjusted = {calibration::survey_sensitivity(s), std::move(use), antenna1};
+    if (adjusted != nullptr) {
+      *adjusted = {calibration::survey_sensitivity(std::move(s.bf_sensitivity)), std::move(use), antenna1};
+    }
     return out;
   }
 }

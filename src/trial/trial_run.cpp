@@ -42,15 +42,6 @@ io::SensorReadOptions sensor_read_options(const io::SensorSection& s) {
   return o;
 }
 
-namespace {
-
-// `use` can be the antennas solved epoch `e` was adjusted with: as many, antenna 1 first.
-bool as_adjusted(const std::vector<std::size_t>& use, const attitude::EpochAttitude& e) {
-  return use.size() == static_cast<std::size_t>(e.antennas) && !use.empty() && use.front() == 0;
-}
-
-}  // namespace
-
 void SolvedEpochs::add(const attitude::EpochAttitude& e, std::size_t n) {
   series.time.push_back(e.time);
   series.attitude.push_back(e.attitude);
@@ -67,11 +58,7 @@ void SolvedEpochs::reserve(std::size_t epochs) {
 
 namespace detail {
 
-Eigen::MatrixXd epoch_survey_sensitivity(const FinalAdjustment& adjusted, const attitude::EpochAttitude& e,
-                                         std::size_t antennas) {
-  const std::vector<std::size_t>& use = adjusted.antennas;
-  if (!as_adjusted(use, e)) return {};
-  const Eigen::MatrixXd& j = adjusted.survey_sensitivity;
+Eigen::MatrixXd epoch_survey_sensitivity(Eigen::MatrixXd j, std::span<const std::size_t> use, std::size_t antennas) {
   if (use.size() == antennas) return j;  // every antenna, in order: the columns are those of j
   Eigen::MatrixXd full = Eigen::MatrixXd::Zero(3, static_cast<Eigen::Index>(3 * (antennas - 1)));
   for (std::size_t p = 1; p < use.size(); ++p) {
@@ -86,11 +73,10 @@ Eigen::MatrixXd epoch_survey_sensitivity(const GnssEpoch& g, const attitude::Epo
   const attitude::EpochAttitude again = solve_epoch(g, geometry, solve, &adjusted);
   // Options other than the run's could solve it otherwise: then its J is not e's.
   if (!again.solved || again.antennas != e.antennas || again.excluded_antenna != e.excluded_antenna ||
-      again.attitude.heading_rad != e.attitude.heading_rad || again.attitude.pitch_rad != e.attitude.pitch_rad ||
-      again.attitude.roll_rad != e.attitude.roll_rad) {
+      again.attitude != e.attitude) {
     return {};
   }
-  return epoch_survey_sensitivity(adjusted, e, geometry.bf_m.size());
+  return epoch_survey_sensitivity(std::move(adjusted.survey_sensitivity), adjusted.antennas, geometry.bf_m.size());
 }
 
 calibration::AlignOptions align_options(const io::SensorSection& options) {

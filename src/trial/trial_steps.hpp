@@ -27,10 +27,10 @@ void count_epoch(AttitudeRun& run, const attitude::EpochAttitude& e, std::size_t
 /// Appends an epoch's attitude to the run and counts it.
 void add_epoch(AttitudeRun& run, attitude::EpochAttitude e);
 
-/// J (survey_sensitivities) of solved epoch `e` from its final adjustment, mapped onto the
-/// columns of `antennas` antennas; an empty matrix where antenna 1 is not the first used.
-Eigen::MatrixXd epoch_survey_sensitivity(const FinalAdjustment& adjusted, const attitude::EpochAttitude& e,
-                                         std::size_t antennas);
+/// J (survey_sensitivities) of a solved epoch from its final adjustment (FinalAdjustment's
+/// survey_sensitivity and antennas, antenna 1 first), mapped onto the columns of `antennas`
+/// antennas.
+Eigen::MatrixXd epoch_survey_sensitivity(Eigen::MatrixXd j, std::span<const std::size_t> use, std::size_t antennas);
 
 /// J (survey_sensitivities) of solved epoch `e`, from its assembled epoch `g` solved again by
 /// solve_epoch with `solve`; an empty matrix where that does not give `e` again (its antennas,

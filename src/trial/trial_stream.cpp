@@ -183,7 +183,7 @@ void solve_block(EpochBlock& b, const SolveSettings& s) {
     }
     attitude::EpochAttitude& e = b.epochs.emplace_back(solve_epoch(g, s.geometry, s.solve, s.with_sensor ? &adjusted : nullptr));
     if (!s.with_sensor || !e.solved) continue;
-    b.sensitivity[i] = detail::epoch_survey_sensitivity(adjusted, e, b.antennas);
+    b.sensitivity[i] = detail::epoch_survey_sensitivity(std::move(adjusted.survey_sensitivity), adjusted.antennas, b.antennas);
     b.antenna1_lat_lon_deg[i] = detail::track_point(adjusted.antenna1);
   }
 }

@@ -104,7 +104,7 @@ TEST(SurveySensitivity, IsTheDerivativeOfTheAdjustedAttitudeByTheBfCoordinates) 
     }
     const attitude::GaussHelmertSolution base = attitude::solve_gauss_helmert(obs);
     ASSERT_TRUE(base.ok());
-    const Eigen::MatrixXd j = survey_sensitivity(base);
+    const Eigen::MatrixXd j = survey_sensitivity(base.bf_sensitivity);
     ASSERT_EQ(j.rows(), 3);
     ASSERT_EQ(j.cols(), rows);
     const double step = 1e-5;  // m

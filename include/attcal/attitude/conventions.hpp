@@ -47,6 +47,8 @@ struct MarineAttitude {
   double heading_rad = 0.0;
   double pitch_rad = 0.0;
   double roll_rad = 0.0;
+
+  friend bool operator==(const MarineAttitude&, const MarineAttitude&) = default;
 };
 
 /// Elementary rotations of eq. 2 (angle in radians).

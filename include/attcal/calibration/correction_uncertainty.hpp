@@ -39,7 +39,6 @@
 #include <limits>
 #include <span>
 
-#include "attcal/attitude/gauss_helmert.hpp"
 #include "attcal/calibration/autocorrelation.hpp"
 
 namespace attcal::calibration {
@@ -72,9 +71,9 @@ AngleUncertainty correction_uncertainty(std::span<const double> differences, std
 double student_t_975(double nu);
 
 /// J = d(marine heading, pitch, roll) / d(b) of one epoch's adjustment, rad/m: 3 x 3(n-1),
-/// columns in the stacking order of the adjusted observations' bf_m
-/// (GaussHelmertSolution::bf_sensitivity, its heading row's sign turned to the marine
-/// convention); empty where the solution was not reported.
-Eigen::MatrixXd survey_sensitivity(const attitude::GaussHelmertSolution& solution);
+/// columns in the stacking order of the adjusted observations' bf_m, from its
+/// GaussHelmertSolution::bf_sensitivity (paper angles), whose heading row's sign it turns to the
+/// marine convention; empty where that is empty (a solution not reported).
+Eigen::MatrixXd survey_sensitivity(Eigen::MatrixXd bf_sensitivity);
 
 }  // namespace attcal::calibration
