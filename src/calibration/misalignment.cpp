@@ -2,6 +2,7 @@
 #include "attcal/calibration/misalignment.hpp"
 
 #include <Eigen/Geometry>
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -101,7 +102,7 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     const std::optional<AlignedSample> a = sensor_at(k);
     if (!a || std::isnan(a->pitch_rad) || std::isnan(a->roll_rad)) continue;
     if (n++ % kChunk == 0) blocks.emplace_back().reserve(kChunk);
-    blocks.back().push_back({{}, {a->heading_rad, a->pitch_rad, a->roll_rad}, k});
+    blocks.back().push_back({Eigen::Quaterniond::Identity(), {a->heading_rad, a->pitch_rad, a->roll_rad}, k});
     index.push_back(grid_index[k]);
   }
   const auto epoch = [&blocks](std::size_t i) -> const Epoch& { return blocks[i / kChunk][i % kChunk]; };
@@ -112,8 +113,18 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
   }
   const std::size_t chunks = blocks.size();
 
-  // 1. Chordal mean projected onto SO(3); partial sums per block, added in order.
+  // The sensor - GNSS difference of angle a at an epoch, before the rotation (NaN where the
+  // sensor lacks the angle).
+  const auto before = [&gnss](const Epoch& e, int a) {
+    const attitude::MarineAttitude& g = gnss[e.k];
+    const attitude::MarineAttitude& s = e.sensor;
+    return a == 0 ? wrap_pi(s.heading_rad - g.heading_rad) : a == 1 ? s.pitch_rad - g.pitch_rad : s.roll_rad - g.roll_rad;
+  };
+
+  // 1. Chordal mean projected onto SO(3); with it the sums of the differences before the
+  // rotation, which the rotation does not change. Partial sums per block, added in order.
   std::vector<Eigen::Matrix3d> block_sum(chunks, Eigen::Matrix3d::Zero());
+  std::vector<Eigen::Vector3d> block_before(chunks, Eigen::Vector3d::Zero());
   detail::parallel_ranges(chunks, [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c) {
       for (Epoch& e : blocks[c]) {
@@ -121,17 +132,25 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
         attitude::MarineAttitude s = e.sensor;
         if (std::isnan(s.heading_rad)) s.heading_rad = gnss[e.k].heading_rad;
         block_sum[c] += attitude::rotation_ll_to_bf(attitude::to_paper(s)) * e.r_g().transpose();
+        for (int a = 0; a < 3; ++a) {
+          const double d = before(e, a);
+          if (!std::isnan(d)) block_before[c][a] += d;
+        }
       }
     }
   }, 1);
   Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
-  for (const Eigen::Matrix3d& b : block_sum) sum += b;
+  Eigen::Vector3d sum_before = Eigen::Vector3d::Zero();
+  for (std::size_t c = 0; c < chunks; ++c) {
+    sum += block_sum[c];
+    sum_before += block_before[c];
+  }
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(sum, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d fix = Eigen::Matrix3d::Identity();
   fix(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
   Eigen::Matrix3d r_hat = svd.matrixU() * fix * svd.matrixV().transpose();
 
-  // 2. Gauss-Newton on so(3), per-angle weights from the residuals.
+  // 2. Newton steps on so(3) for the per-angle weighted fit (misalignment.hpp).
   // Epoch k's Jacobian and residuals at r_hat (NaN where the sensor lacks the angle), formed
   // where they are used, never kept.
   const auto linearised = [&](std::size_t k, Eigen::Matrix3d& j) {
@@ -139,27 +158,18 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     j = angle_jacobian(m);
     return residual(epoch(k).sensor, attitude::to_marine(attitude::paper_angles_from_rotation(m)));
   };
-  // The sensor - GNSS difference of angle a at epoch k, before the rotation.
-  const auto before = [&](std::size_t k, int a) {
-    const attitude::MarineAttitude& g = gnss[epoch(k).k];
-    const attitude::MarineAttitude& s = epoch(k).sensor;
-    return a == 0 ? wrap_pi(s.heading_rad - g.heading_rad) : a == 1 ? s.pitch_rad - g.pitch_rad : s.roll_rad - g.roll_rad;
-  };
   // What one pass at r_hat gives: per angle a the unweighted normal-equation sums over the epochs
-  // that have the angle, sum J_a^T J_a and sum J_a^T r_a (J_a row a of the epoch's Jacobian),
-  // with the count and the residuals' sum of squares; in the last pass (`spread`) also the sums
-  // of the residuals and of the differences before the rotation. The weights are constants per
-  // angle, so H = sum_a w_a sum J_a^T J_a and g = sum_a w_a sum J_a^T r_a come after the pass,
-  // with w_a from that same pass's residuals. Partial sums per chunk of kChunk epochs, added in
-  // order.
+  // that have the angle, A_a = sum J_a^T J_a and b_a = sum J_a^T r_a (J_a row a of the epoch's
+  // Jacobian), with the count n_a, the residuals' sum of squares ss_a and their sum. The weights
+  // are constants per angle, so H = sum_a w_a A_a and g = sum_a w_a b_a come after the pass, with
+  // w_a from that same pass's residuals. Partial sums per chunk of kChunk epochs, added in order.
   struct Sums {
     Eigen::Matrix3d jj[3] = {Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero()};
     Eigen::Vector3d jr[3] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-    Eigen::Vector3d ss = Eigen::Vector3d::Zero(), count = Eigen::Vector3d::Zero();
-    Eigen::Vector3d sum_r = Eigen::Vector3d::Zero(), sum_before = Eigen::Vector3d::Zero();
+    Eigen::Vector3d ss = Eigen::Vector3d::Zero(), count = Eigen::Vector3d::Zero(), sum_r = Eigen::Vector3d::Zero();
   };
   std::vector<Sums> part(chunks);
-  auto linearise = [&](bool spread) {
+  auto linearise = [&] {
     detail::parallel_ranges(chunks, [&](std::size_t begin, std::size_t end) {
       for (std::size_t c = begin; c < end; ++c) {
         Sums p;
@@ -172,9 +182,7 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
             p.jr[a] += j.row(a).transpose() * r[a];
             p.ss[a] += r[a] * r[a];
             p.count[a] += 1.0;
-            if (!spread) continue;
             p.sum_r[a] += r[a];
-            p.sum_before[a] += before(k, a);
           }
         }
         part[c] = p;
@@ -189,7 +197,6 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
       t.ss += p.ss;
       t.count += p.count;
       t.sum_r += p.sum_r;
-      t.sum_before += p.sum_before;
     }
     return t;
   };
@@ -206,27 +213,35 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
     }
     return g;
   };
-  for (int it = 0; it < kMaxIterations; ++it) {
-    const Eigen::Vector3d g = weigh(linearise(false));
+  // Each pass linearises at r_hat; a step below the tolerance is not taken, so that the last
+  // pass is the one at the final r_hat.
+  Sums last;
+  for (est.iterations = 1;; ++est.iterations) {
+    last = linearise();
+    const Eigen::Vector3d g = weigh(last);
     const Eigen::FullPivLU<Eigen::Matrix3d> lu(h);
     if (!lu.isInvertible()) {
       est.why = "the rotation is not observable from these epochs (no heading and no motion?)";
       return est;
     }
-    const Eigen::Vector3d delta = lu.solve(g);
+    // Newton's step on L = sum_a (n_a / 2) ln ss_a (misalignment.hpp): its Hessian
+    // H - sum_a (2 w_a^2 / n_a) b_a b_a^T where that is positive definite; H's step otherwise.
+    Eigen::Matrix3d newton = h;
+    for (int a = 0; a < 3; ++a) {
+      if (weight[a] != 0.0) newton -= (2.0 * weight[a] * weight[a] / last.count[a]) * last.jr[a] * last.jr[a].transpose();
+    }
+    const Eigen::LLT<Eigen::Matrix3d> llt(newton);
+    const Eigen::Vector3d delta = llt.info() == Eigen::Success ? Eigen::Vector3d(llt.solve(g)) : Eigen::Vector3d(lu.solve(g));
+    if (delta.norm() < kTolerance || est.iterations == kMaxIterations) break;
     r_hat = so3_exp(delta) * r_hat;
-    est.iterations = it + 1;
-    if (delta.norm() < kTolerance) break;
   }
-  const Sums last = linearise(true);
-  weigh(last);
   std::vector<Sums>().swap(part);
   // The means of the explained spread (the population std about them, per angle, over the
   // epochs that have the angle), before and after the rotation.
   Eigen::Vector3d mean_before = Eigen::Vector3d::Zero(), mean_after = Eigen::Vector3d::Zero();
   for (int a = 0; a < 3; ++a) {
     if (last.count[a] == 0.0) continue;
-    mean_before[a] = last.sum_before[a] / last.count[a];
+    mean_before[a] = sum_before[a] / last.count[a];
     mean_after[a] = last.sum_r[a] / last.count[a];
   }
   // The scores g_k = J_k^T W r_k at the final r_hat and weights, one vector per component (the
@@ -241,7 +256,7 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
         Eigen::Vector3d g = Eigen::Vector3d::Zero();
         for (int a = 0; a < 3; ++a) {
           if (std::isnan(r[a])) continue;
-          const double db = before(k, a) - mean_before[a], da = r[a] - mean_after[a];
+          const double db = before(epoch(k), a) - mean_before[a], da = r[a] - mean_after[a];
           var_before[c][a] += db * db;
           var_after[c][a] += da * da;
           if (weight[a] != 0.0) g += weight[a] * j.row(a).transpose() * r[a];

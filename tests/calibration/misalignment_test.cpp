@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "attcal/calibration/autocorrelation.hpp"
@@ -115,6 +117,87 @@ TEST(Misalignment, CovarianceMatchesTheScatterOverSeeds) {
   }
   EXPECT_GT(chi2, 37.5);
   EXPECT_LT(chi2, 88.4);
+}
+
+// The per-angle re-weighted Gauss-Newton iteration, written out here as the estimate's
+// definition (misalignment.hpp): from the chordal mean, steps H^-1 g with the weights n_a / ss_a
+// and the Jacobians by central differences (step 1e-6 rad: error ~1e-10 per entry, AngleJacobian
+// below), until a step is below `stop`. Returns the rotation and the linearisations it took to
+// reach a step below 1e-10 rad, the estimator's tolerance.
+struct Reweighted {
+  Eigen::Matrix3d rotation;
+  int linearisations_to_tolerance = 0;
+};
+
+Reweighted reweighted_gauss_newton(const GnssSeries& gnss, const std::vector<std::optional<AlignedSample>>& sensor,
+                                   double stop) {
+  std::vector<std::size_t> used;
+  Eigen::Matrix3d chordal = Eigen::Matrix3d::Zero();
+  for (std::size_t k = 0; k < gnss.size(); ++k) {
+    if (!sensor[k]) continue;
+    used.push_back(k);
+    const attitude::MarineAttitude s{sensor[k]->heading_rad, sensor[k]->pitch_rad, sensor[k]->roll_rad};
+    chordal += attitude::rotation_ll_to_bf(attitude::to_paper(s)) *
+               attitude::rotation_ll_to_bf(attitude::to_paper(gnss.attitude[k])).transpose();
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(chordal, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Reweighted out;
+  out.rotation = svd.matrixU() * svd.matrixV().transpose();  // a proper rotation here: the mounting is small
+  const auto residual = [&](const Eigen::Matrix3d& r, std::size_t k) {
+    const attitude::MarineAttitude p = predicted_sensor(r, gnss.attitude[k]);
+    return Eigen::Vector3d(wrap_pi(sensor[k]->heading_rad - p.heading_rad), sensor[k]->pitch_rad - p.pitch_rad,
+                           sensor[k]->roll_rad - p.roll_rad);
+  };
+  const double h = 1e-6;
+  for (int it = 1; it <= 200; ++it) {
+    Eigen::Vector3d ss = Eigen::Vector3d::Zero();
+    for (const std::size_t k : used) ss += residual(out.rotation, k).cwiseAbs2();
+    const Eigen::Vector3d w = static_cast<double>(used.size()) * ss.cwiseInverse();
+    Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    for (const std::size_t k : used) {
+      Eigen::Matrix3d j;  // d angles / d delta
+      for (int c = 0; c < 3; ++c) {
+        const Eigen::Vector3d axis = Eigen::Vector3d::Unit(c);
+        const Eigen::Vector3d plus = residual(Eigen::AngleAxisd(h, axis).toRotationMatrix() * out.rotation, k);
+        const Eigen::Vector3d minus = residual(Eigen::AngleAxisd(-h, axis).toRotationMatrix() * out.rotation, k);
+        j.col(c) = -(plus - minus) / (2.0 * h);
+      }
+      hessian += j.transpose() * w.asDiagonal() * j;
+      g += j.transpose() * w.asDiagonal() * residual(out.rotation, k);
+    }
+    const Eigen::Vector3d delta = hessian.ldlt().solve(g);
+    if (out.linearisations_to_tolerance == 0 && delta.norm() < 1e-10) out.linearisations_to_tolerance = it;
+    if (delta.norm() < stop) break;
+    out.rotation = Eigen::AngleAxisd(delta.norm(), delta.normalized()).toRotationMatrix() * out.rotation;
+  }
+  return out;
+}
+
+TEST(Misalignment, IsTheFixedPointOfTheReweightedGaussNewtonReachedInFewerSteps) {
+  // A heading far noisier than pitch and roll (600" against 36") with a bias of 0.2 deg, which
+  // a rotation about the vertical would explain but the coupling of roll into pitch (2.5 deg of
+  // roll) contradicts: the fit is a compromise that leaves heading residuals correlated with
+  // their Jacobian, the per-angle weights move with the rotation, and the re-weighted steps
+  // converge slowly (10 linearisations here). The estimate must be their fixed point, iterated
+  // here to a step below 1e-14 rad: within the estimator's stopping step, 1e-10 rad, plus what
+  // the difference Jacobians move the fixed point (their ~1e-10 relative error on residuals of
+  // ~1e-3 rad: ~1e-13 rad). Its Newton steps reach that tolerance in fewer linearisations (4;
+  // 13 with the sign of the weights' rank-one terms turned).
+  const double duration_s = 600.0;
+  const GnssSeries gnss = testing::gnss_series(duration_s, 0.2, arcsec_to_rad(20.0), 21);
+  SensorErrors e;
+  e.mounting = attitude::rotation_ll_to_bf(attitude::to_paper({deg_to_rad(0.5), deg_to_rad(-0.3), deg_to_rad(0.2)}));
+  e.bias_rad = {deg_to_rad(0.2), 0.0, 0.0};
+  e.noise_rad = {arcsec_to_rad(600.0), arcsec_to_rad(36.0), arcsec_to_rad(36.0)};
+  const auto sensor = aligned_at(gnss.time, sensor_angles(testing::sensor_log(duration_s, 0.03, e, 121)), AlignOptions{});
+  const MisalignmentEstimate est = estimate_misalignment(gnss.attitude, sensor, time_grid(gnss.time).index);
+  ASSERT_TRUE(est.ok) << est.why;
+  const Reweighted reference = reweighted_gauss_newton(gnss, sensor, 1e-14);
+  const double apart = Eigen::AngleAxisd(reference.rotation.transpose() * est.rotation).angle();
+  EXPECT_LT(apart, 1e-10 + 1e-12);
+  ASSERT_GT(reference.linearisations_to_tolerance, 0);
+  EXPECT_LT(est.iterations, reference.linearisations_to_tolerance);
 }
 
 TEST(AngleJacobian, IsTheCentralDifferenceOfTheAnglesOfALeftRotation) {

@@ -28,13 +28,22 @@
 ///     GNSS heading here.
 ///  2. Gauss-Newton on so(3): R_mis = exp([delta]x) R_hat (left perturbation, sensor frame),
 ///     residuals in the sensor's own angles, r_{a,k} = x_{a,k}^sensor - angle_a(R_mis R_g,k)
-///     (heading wrapped), weighted per angle by 1 / s_a^2 (s_a^2 the angle's residual variance,
-///     re-estimated each iteration): the sensor's noise lives in its angles, very unequal between
-///     heading and pitch/roll. Jacobians analytic (angle_jacobian below). Stops when
-///     |delta| < 1e-10 rad (2e-5 arcsec, a thousandth of the smallest standard deviation a
-///     trial's thousands of epochs give) or after 20 steps. Re-estimating the weights makes the
-///     convergence linear: on a 24 h trial each step is about 0.06 of the one before, so what
-///     the last step leaves is about 0.06 of it.
+///     (heading wrapped), weighted per angle by w_a = n_a / ss_a (ss_a the angle's residual sum
+///     of squares over its n_a epochs, re-estimated at every linearisation): the sensor's noise
+///     lives in its angles, very unequal between heading and pitch/roll. Jacobians analytic
+///     (angle_jacobian below). The estimate is where the weighted score vanishes,
+///         g = sum_a w_a b_a = 0,   b_a = sum_k J_{a,k}^T r_{a,k},   A_a = sum_k J_{a,k}^T J_{a,k},
+///     the stationary point of the profile log-likelihood L = sum_a (n_a / 2) ln ss_a (the
+///     per-angle variances maximised out), whose gradient is -g. Re-weighted Gauss-Newton steps
+///     H^-1 g, H = sum_a w_a A_a, converge to it only linearly (the weights move with R_hat: on a
+///     24 h trial each step is 0.06 of the one before). The steps are Newton's on L instead,
+///     with the Gauss-Newton approximation 2 A_a of each ss_a's Hessian:
+///         delta = H_L^-1 g,   H_L = H - sum_a (2 w_a^2 / n_a) b_a b_a^T,
+///     the rank-one terms being the weights' own derivatives; quadratic near the estimate (3
+///     steps and a check from the chordal mean on a 24 h trial, against 7). Where H_L is not
+///     positive definite (far from it) the step is H^-1 g. Stops when |delta| < 1e-10 rad
+///     (2e-5 arcsec, a thousandth of the smallest standard deviation a trial's thousands of
+///     epochs give), that step not taken, or after 20 linearisations.
 ///  3. Covariance: the HAC (Newey-West) sandwich H^-1 S H^-1, H = sum_k J_k^T W J_k, S from
 ///     the scores g_k = J_k^T W r_k with Bartlett weights and bandwidth the largest Geyer
 ///     truncation lag of the three score components (autocorrelation.hpp); mapped from delta to
@@ -62,7 +71,7 @@ struct MisalignmentEstimate {
   bool ok = false;
   std::string why;  ///< when not ok
   std::size_t epochs = 0;
-  int iterations = 0;
+  int iterations = 0;  ///< linearisations, the last one's step below the tolerance (not taken)
   std::size_t bandwidth = 0;  ///< HAC bandwidth, epochs
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< R_mis (BF -> S)
   /// Mounting angles (marine: heading clockwise, pitch bow up, roll starboard down), radians,
