@@ -14,6 +14,7 @@ attcal_benchmark(sensor_bench SOURCES sensor_bench.cpp LIBS attcal::io)
 attcal_benchmark(io_bench SOURCES io_bench.cpp LIBS attcal::io)
 attcal_benchmark(alignment_bench SOURCES alignment_bench.cpp LIBS attcal::calibration)
 attcal_benchmark(diagnostics_bench SOURCES diagnostics_bench.cpp LIBS attcal::calibration)
+attcal_benchmark(text_bench SOURCES text_bench.cpp LIBS attcal::core)
 # Not a Google Benchmark: the phases of one streamed field check (bench/README.md).
 add_executable(trial_phases trial_phases.cpp)
 target_link_libraries(trial_phases PRIVATE attcal_build_flags attcal_allocator attcal::trial)

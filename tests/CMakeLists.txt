@@ -19,7 +19,8 @@ function(attcal_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
-attcal_test(core_test SOURCES core/angle_test.cpp core/chi_square_test.cpp core/error_test.cpp core/tally_test.cpp
+attcal_test(core_test SOURCES core/angle_test.cpp core/chi_square_test.cpp core/error_test.cpp core/fixed_decimal_test.cpp
+            core/tally_test.cpp
             LIBS attcal::core)
 attcal_test(time_test SOURCES time/time_test.cpp time/leap_seconds_test.cpp LIBS attcal::time)
 attcal_test(geodesy_test SOURCES geodesy/geodetic_test.cpp geodesy/local_level_test.cpp

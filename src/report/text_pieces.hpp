@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "attcal/core/fixed_decimal.hpp"
 #include "attcal/report/text_sink.hpp"
 
 namespace attcal::report::detail {
@@ -22,12 +23,12 @@ inline void hand_on(fmt::memory_buffer& out, const TextSink& write, bool last = 
 }
 
 /// Appends v with `decimals` decimals, the text of printf's %.*f and of fmt's {:.Nf} (both
-/// correctly rounded), by std::to_chars' fixed form, which takes two thirds of fmt's time: the CSV
-/// files print a dozen such numbers an epoch. Values too long for the buffer (beyond 1e50) go
-/// through fmt.
+/// correctly rounded), by to_chars_fixed (core/fixed_decimal.hpp), which takes about half the time
+/// of std::to_chars' fixed form and a third of fmt's: the CSV files print a dozen such numbers an
+/// epoch. Values too long for the buffer (beyond 1e50) go through fmt.
 inline void append_fixed(fmt::memory_buffer& out, double v, int decimals) {
   char buf[64];
-  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  const std::to_chars_result r = to_chars_fixed(buf, buf + sizeof buf, v, decimals);
   if (r.ec == std::errc()) {
     out.append(buf, r.ptr);
   } else {

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+#include "attcal/core/fixed_decimal.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <system_error>
+
+namespace attcal {
+namespace {
+
+constexpr int kMaxDecimals = 15;
+constexpr double kPow10[kMaxDecimals + 1] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                             1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};  // exact
+
+// The text of q / 10^D with D decimals (q < 2^52), a minus sign first where `negative`: the
+// whole part's digits, then those of 10^D + the remainder less its leading 1 (the decimals with
+// their leading zeros). D is a constant, so that the divisions are multiplications.
+template <int D>
+std::to_chars_result write_fixed(char* first, char* last, bool negative, std::uint64_t q) {
+  constexpr auto unit = static_cast<std::uint64_t>(kPow10[D]);
+  const fmt::format_int whole(q / unit);
+  const std::ptrdiff_t size = (negative ? 1 : 0) + static_cast<std::ptrdiff_t>(whole.size()) + (D > 0 ? 1 + D : 0);
+  if (last - first < size) return {last, std::errc::value_too_large};
+  char* out = first;
+  if (negative) *out++ = '-';
+  out = std::copy_n(whole.data(), whole.size(), out);
+  if constexpr (D > 0) {
+    const fmt::format_int decimals(unit + q % unit);
+    *out++ = '.';
+    out = std::copy_n(decimals.data() + 1, D, out);
+  }
+  return {out, std::errc()};
+}
+
+}  // namespace
+
+std::to_chars_result to_chars_fixed(char* first, char* last, double v, int decimals) {
+  const double a = std::fabs(v);
+  const double scale = decimals >= 0 && decimals <= kMaxDecimals ? kPow10[decimals] : 0.0;
+  const double p = a * scale;
+  if (!(p < 0x1p52) || scale == 0.0) return std::to_chars(first, last, v, std::chars_format::fixed, decimals);
+  // X = a 10^d exactly is p + e (the error of a product is a double, and fma forms it exactly).
+  // With r = floor(p) and f = p - r (exact, in [0, 1)), X - r = f + e, |e| <= ulp(p) / 2 <= 1/4
+  // below 2^52: X rounds up from r iff f + e > 1/2, or = 1/2 with r odd (ties to even). That can
+  // hold only where f >= 1/4, where f - 1/2 is exact (Sterbenz), so the test is the exact
+  // comparison of f - 1/2 with -e.
+  const double e = std::fma(a, scale, -p);
+  const double r = std::floor(p);
+  const double f = p - r;
+  auto q = static_cast<std::uint64_t>(r);
+  if (f >= 0.25) {
+    const double above_half = f - 0.5;
+    if (above_half > -e || (above_half == -e && (q & 1U) != 0)) ++q;
+  }
+  switch (decimals) {
+    case 0: return write_fixed<0>(first, last, std::signbit(v), q);
+    case 1: return write_fixed<1>(first, last, std::signbit(v), q);
+    case 2: return write_fixed<2>(first, last, std::signbit(v), q);
+    case 3: return write_fixed<3>(first, last, std::signbit(v), q);
+    case 4: return write_fixed<4>(first, last, std::signbit(v), q);
+    case 5: return write_fixed<5>(first, last, std::signbit(v), q);
+    case 6: return write_fixed<6>(first, last, std::signbit(v), q);
+    case 7: return write_fixed<7>(first, last, std::signbit(v), q);
+    case 8: return write_fixed<8>(first, last, std::signbit(v), q);
+    case 9: return write_fixed<9>(first, last, std::signbit(v), q);
+    case 10: return write_fixed<10>(first, last, std::signbit(v), q);
+    case 11: return write_fixed<11>(first, last, std::signbit(v), q);
+    case 12: return write_fixed<12>(first, last, std::signbit(v), q);
+    case 13: return write_fixed<13>(first, last, std::signbit(v), q);
+    case 14: return write_fixed<14>(first, last, std::signbit(v), q);
+    default: return write_fixed<15>(first, last, std::signbit(v), q);
+  }
+}
+
+}  // namespace attcal
