@@ -3,6 +3,7 @@
 
 #include <GeographicLib/Geocentric.hpp>
 #include <cmath>
+#include <vector>
 
 #include "attcal/core/angle.hpp"
 
@@ -13,6 +14,17 @@ Eigen::Vector3d ecef_from_geodetic(const Geodetic& g) {
   GeographicLib::Geocentric::WGS84().Forward(rad_to_deg(g.lat_rad), rad_to_deg(g.lon_rad), g.height_m,
                                              x.x(), x.y(), x.z());
   return x;
+}
+
+EcefAndEnu ecef_and_enu_from_geodetic(const Geodetic& g) {
+  // GeographicLib fills a rotation only into a vector of exactly 9 (row-major); one per thread,
+  // so that a reader's records allocate nothing.
+  thread_local std::vector<double> m(9);
+  EcefAndEnu out;
+  GeographicLib::Geocentric::WGS84().Forward(rad_to_deg(g.lat_rad), rad_to_deg(g.lon_rad), g.height_m, out.ecef_m.x(),
+                                             out.ecef_m.y(), out.ecef_m.z(), m);
+  out.ecef_from_enu = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.data());
+  return out;
 }
 
 Geodetic geodetic_from_ecef(const Eigen::Vector3d& ecef_m) {

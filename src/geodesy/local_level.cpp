@@ -4,8 +4,9 @@
 namespace attcal::geodesy {
 
 LocalLevelFrame::LocalLevelFrame(const Eigen::Vector3d& origin_ecef_m)
-    : origin_(origin_ecef_m),
-      origin_geo_(geodetic_from_ecef(origin_ecef_m)),
-      r_(enu_from_ecef(origin_geo_.lat_rad, origin_geo_.lon_rad)) {}
+    : LocalLevelFrame(origin_ecef_m, geodetic_from_ecef(origin_ecef_m)) {}
+
+LocalLevelFrame::LocalLevelFrame(const Eigen::Vector3d& origin_ecef_m, const Geodetic& origin)
+    : origin_(origin_ecef_m), origin_geo_(origin), r_(enu_from_ecef(origin.lat_rad, origin.lon_rad)) {}
 
 }  // namespace attcal::geodesy

@@ -243,10 +243,8 @@ class NmeaPositionReader final : public detail::PositionLineReader {
     const ErrorStatistics* stats = statistics_for(fix);
     if (!stats) return out_.reject("no GST for this fix", fix.line);
     const Time gpst = to_gpst(Time(day * Time::kNsPerDay + fix.time_of_day_ns, TimeScale::utc));
-    const double lat = deg_to_rad(fix.lat_deg), lon = deg_to_rad(fix.lon_deg);
-    const Eigen::Vector3d ecef = geodesy::ecef_from_geodetic({lat, lon, fix.height_m});
-    out_.add(gpst, ecef, stats->cov_enu_m2, geodesy::enu_from_ecef(lat, lon).transpose(), fix.quality, fix.satellites,
-             fix.line);
+    out_.add_geodetic(gpst, {deg_to_rad(fix.lat_deg), deg_to_rad(fix.lon_deg), fix.height_m}, stats->cov_enu_m2,
+                      fix.quality, fix.satellites, fix.line);
   }
 
   detail::PositionLogBuilder out_;

@@ -152,14 +152,9 @@ class CsvReader final : public detail::PositionLineReader {
     for (std::size_t k = 0; k < 3; ++k) {
       if (!number(static_cast<Column>((llh ? lat_deg : x_m) + k), p[k])) return out_.reject("unparsable number", line);
     }
-    Eigen::Vector3d ecef(p[0], p[1], p[2]);
-    double lat = 0.0, lon = 0.0;
     if (llh) {
       if (!(std::fabs(p[0]) <= 90.0)) return out_.reject("latitude out of range", line);
       if (!(std::fabs(p[1]) <= 180.0)) return out_.reject("longitude out of range", line);
-      lat = deg_to_rad(p[0]);
-      lon = deg_to_rad(p[1]);
-      ecef = geodesy::ecef_from_geodetic({lat, lon, p[2]});
     }
 
     const bool sd_enu = l.has(sd_e_m), sd_ecef = l.has(sd_x_m);
@@ -184,13 +179,15 @@ class CsvReader final : public detail::PositionLineReader {
       return out_.reject("bad satellite count", line);
     }
 
-    if (!sd_enu) return out_.add_ecef(gpst, ecef, cov, q, n, line);
-    if (!llh) {
-      const geodesy::Geodetic g = geodesy::geodetic_from_ecef(ecef);
-      lat = g.lat_rad;
-      lon = g.lon_rad;
+    if (llh) {
+      const geodesy::Geodetic g{deg_to_rad(p[0]), deg_to_rad(p[1]), p[2]};
+      if (sd_enu) return out_.add_geodetic(gpst, g, cov, q, n, line);
+      return out_.add_ecef(gpst, geodesy::ecef_from_geodetic(g), cov, q, n, line, g);
     }
-    out_.add(gpst, ecef, cov, geodesy::enu_from_ecef(lat, lon).transpose(), q, n, line);
+    const Eigen::Vector3d ecef(p[0], p[1], p[2]);
+    if (!sd_enu) return out_.add_ecef(gpst, ecef, cov, q, n, line);
+    const geodesy::Geodetic g = geodesy::geodetic_from_ecef(ecef);
+    out_.add(gpst, ecef, cov, geodesy::enu_from_ecef(g.lat_rad, g.lon_rad).transpose(), q, n, line);
   }
 
   detail::PositionLogBuilder out_;

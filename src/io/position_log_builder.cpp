@@ -59,7 +59,8 @@ bool PositionLogBuilder::condition(const Eigen::Vector3d& ecef_m, Eigen::Matrix3
 }
 
 void PositionLogBuilder::push(const Time& gpst, const Eigen::Vector3d& ecef_m, const Eigen::Matrix3d& cov_ecef,
-                              PositionQuality quality, int satellites, std::size_t line) {
+                              PositionQuality quality, int satellites, std::size_t line,
+                              const std::optional<geodesy::Geodetic>& geodetic) {
   ++log_.data_lines;
   PositionRecord& r = log_.records.emplace_back();
   r.time = gpst;
@@ -68,6 +69,7 @@ void PositionLogBuilder::push(const Time& gpst, const Eigen::Vector3d& ecef_m, c
   r.quality = quality;
   r.satellites = satellites;
   r.line = line;
+  r.geodetic = geodetic;
 }
 
 void PositionLogBuilder::add(const Time& gpst, const Eigen::Vector3d& ecef_m, Eigen::Matrix3d cov,
@@ -78,10 +80,20 @@ void PositionLogBuilder::add(const Time& gpst, const Eigen::Vector3d& ecef_m, Ei
   push(gpst, ecef_m, 0.5 * (rotated + rotated.transpose()), quality, satellites, line);
 }
 
+void PositionLogBuilder::add_geodetic(const Time& gpst, const geodesy::Geodetic& position, const Eigen::Matrix3d& cov_enu,
+                                      PositionQuality quality, int satellites, std::size_t line) {
+  const geodesy::EcefAndEnu at = geodesy::ecef_and_enu_from_geodetic(position);
+  Eigen::Matrix3d cov = cov_enu;
+  if (!condition(at.ecef_m, cov, line)) return;
+  const Eigen::Matrix3d rotated = at.ecef_from_enu * cov * at.ecef_from_enu.transpose();
+  push(gpst, at.ecef_m, 0.5 * (rotated + rotated.transpose()), quality, satellites, line, position);
+}
+
 void PositionLogBuilder::add_ecef(const Time& gpst, const Eigen::Vector3d& ecef_m, Eigen::Matrix3d cov_ecef,
-                                  PositionQuality quality, int satellites, std::size_t line) {
+                                  PositionQuality quality, int satellites, std::size_t line,
+                                  const std::optional<geodesy::Geodetic>& geodetic) {
   if (!condition(ecef_m, cov_ecef, line)) return;
-  push(gpst, ecef_m, cov_ecef, quality, satellites, line);
+  push(gpst, ecef_m, cov_ecef, quality, satellites, line, geodetic);
 }
 
 }  // namespace attcal::io::detail

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -48,9 +49,18 @@ class PositionLogBuilder {
   void add(const Time& gpst, const Eigen::Vector3d& ecef_m, Eigen::Matrix3d cov,
            const Eigen::Matrix3d& ecef_from_frame, PositionQuality quality, int satellites, std::size_t line);
 
-  /// As add(), with the covariance already in ECEF.
+  /// As add(), for a position given as latitude, longitude and height with its covariance in
+  /// its own east-north-up frame: the ECEF point and that frame's rotation from one evaluation of
+  /// the sines and cosines (geodesy::ecef_and_enu_from_geodetic), the geodetic coordinates kept
+  /// in the record.
+  void add_geodetic(const Time& gpst, const geodesy::Geodetic& position, const Eigen::Matrix3d& cov_enu,
+                    PositionQuality quality, int satellites, std::size_t line);
+
+  /// As add(), with the covariance already in ECEF; `geodetic`: what ecef_m was computed from,
+  /// where the source gave it so.
   void add_ecef(const Time& gpst, const Eigen::Vector3d& ecef_m, Eigen::Matrix3d cov_ecef,
-                PositionQuality quality, int satellites, std::size_t line);
+                PositionQuality quality, int satellites, std::size_t line,
+                const std::optional<geodesy::Geodetic>& geodetic = std::nullopt);
 
   const std::string& source() const { return log_.source; }
   const PositionReadOptions& options() const { return options_; }
@@ -69,7 +79,8 @@ class PositionLogBuilder {
   // Plausibility and floor; false after rejecting the line.
   bool condition(const Eigen::Vector3d& ecef_m, Eigen::Matrix3d& cov, std::size_t line);
   void push(const Time& gpst, const Eigen::Vector3d& ecef_m, const Eigen::Matrix3d& cov_ecef,
-            PositionQuality quality, int satellites, std::size_t line);
+            PositionQuality quality, int satellites, std::size_t line,
+            const std::optional<geodesy::Geodetic>& geodetic = std::nullopt);
 
   PositionLog log_;
   PositionReadOptions options_;

@@ -216,9 +216,7 @@ class RtklibPosReader final : public detail::PositionLineReader {
       case RtklibForm::llh: {
         if (!(std::fabs(pos[0]) <= 90.0)) return out_.reject("latitude out of range", number);
         if (!(std::fabs(pos[1]) <= 180.0)) return out_.reject("longitude out of range", number);
-        const double lat = deg_to_rad(pos[0]), lon = deg_to_rad(pos[1]);
-        const Eigen::Vector3d ecef = geodesy::ecef_from_geodetic({lat, lon, pos[2]});
-        return out_.add(gpst, ecef, cov, geodesy::enu_from_ecef(lat, lon).transpose(), quality, satellites, number);
+        return out_.add_geodetic(gpst, {deg_to_rad(pos[0]), deg_to_rad(pos[1]), pos[2]}, cov, quality, satellites, number);
       }
       case RtklibForm::xyz:
         return out_.add_ecef(gpst, Eigen::Vector3d(pos[0], pos[1], pos[2]), cov, quality, satellites, number);

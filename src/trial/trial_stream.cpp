@@ -337,7 +337,7 @@ class StreamedRun {
       last_ns[pick] = r.time.ns();
       if (with_sensor_) {
         attitude_.streamed->spans[pick].add(r.time);
-        if (pick == 0 && static_cast<int>(r.quality) <= static_cast<int>(min_quality_)) speed_->add_record(r.time, r.ecef_m);
+        if (pick == 0 && static_cast<int>(r.quality) <= static_cast<int>(min_quality_)) speed_->add_record(r);
       }
       grouping_->add(pick, r.time.ns(), r.line, r, close);
       head[pick] = antennas[pick]->next();
@@ -356,7 +356,12 @@ class StreamedRun {
     }
     const Time t = filled[0] ? slots[0].time : Time(open_ns, TimeScale::gpst);
     block_->time.push_back(t);
-    static const io::PositionRecord kNone{Time(), Eigen::Vector3d::Zero(), Eigen::Matrix3d::Zero()};
+    static const io::PositionRecord kNone = [] {
+      io::PositionRecord r;
+      r.ecef_m.setZero();
+      r.cov_ecef_m2.setZero();
+      return r;
+    }();
     for (std::size_t a = 0; a < slots.size(); ++a) {
       block_->records.push_back(filled[a] ? slots[a] : kNone);
       block_->filled.push_back(filled[a] ? 1 : 0);

@@ -9,9 +9,9 @@
 
 namespace attcal::trial {
 
-void VesselSpeed::add_record(const Time& time, const Eigen::Vector3d& ecef_m) {
-  if (records_ > 0) spacing_s_.push_back(seconds_between(time, window_.back().time));
-  window_.push_back({time, ecef_m});
+void VesselSpeed::add_record(const io::PositionRecord& r) {
+  if (records_ > 0) spacing_s_.push_back(seconds_between(r.time, window_.back().time));
+  window_.push_back({r.time, r.ecef_m, r.geodetic});
   ++records_;
   resolve(false);
 }
@@ -43,7 +43,7 @@ void VesselSpeed::resolve(bool last) {
         const double step_after_s = seconds_between(next.time, here.time);
         if (step_before_s > 0.0 && step_after_s > 0.0) {
           const double dt = seconds_between(next.time, prev.time);
-          const geodesy::Geodetic g = geodesy::geodetic_from_ecef(here.ecef_m);
+          const geodesy::Geodetic g = here.geodetic ? *here.geodetic : geodesy::geodetic_from_ecef(here.ecef_m);
           const Eigen::Vector3d v_enu = geodesy::enu_from_ecef(g.lat_rad, g.lon_rad) * (next.ecef_m - prev.ecef_m) / dt;
           c.speed_mps = v_enu.head<2>().norm();
           c.widest_step_s = std::max(step_before_s, step_after_s);
@@ -87,7 +87,7 @@ std::vector<double> vessel_speed_mps(const io::PositionLog& antenna1, std::span<
     return seconds_between(a->time, b->time) < 0.0;
   });
   VesselSpeed speed(max_time_offset_s);
-  for (const io::PositionRecord* p : r) speed.add_record(p->time, p->ecef_m);
+  for (const io::PositionRecord* p : r) speed.add_record(*p);
   for (const Time& t : epochs) speed.add_epoch(t);
   return speed.finish();
 }

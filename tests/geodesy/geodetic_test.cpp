@@ -51,6 +51,19 @@ TEST(Geodetic, EnuRotationMatchesGeographicLib) {
   }
 }
 
+TEST(Geodetic, EcefAndEnuAreEcefFromGeodeticAndTheTransposedEnuRotation) {
+  // The same point to the bit (GeographicLib's Forward either way); the rotation from sines and
+  // cosines of degrees against ours of radians: a few units in the last place of 1.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> lat(-90.0, 90.0), lon(-180.0, 180.0), h(-100.0, 9000.0);
+  for (int i = 0; i < 200; ++i) {
+    const Geodetic g{deg_to_rad(lat(rng)), deg_to_rad(lon(rng)), h(rng)};
+    const EcefAndEnu both = ecef_and_enu_from_geodetic(g);
+    EXPECT_EQ(both.ecef_m, ecef_from_geodetic(g));
+    EXPECT_LT((both.ecef_from_enu - enu_from_ecef(g.lat_rad, g.lon_rad).transpose()).norm(), 1e-15);
+  }
+}
+
 TEST(Geodetic, UpIsTheEllipsoidNormal) {
   // Moving along "up" changes only the height.
   const Geodetic g{deg_to_rad(26.5), deg_to_rad(54.0), 10.0};

@@ -23,6 +23,21 @@ TEST(LocalLevel, OriginMapsToZeroAndAxesPointEastNorthUp) {
   EXPECT_NEAR(up.z(), 10.0, 1e-9);
 }
 
+TEST(LocalLevel, AFrameFromKnownGeodeticCoordinatesIsTheFrameFromTheEcefPoint) {
+  // The point's geodetic coordinates come back from ECEF to ~1e-15 rad (GeographicLib's Reverse),
+  // so the two rotations agree to a few units in the last place; the origin is the point given.
+  for (const Geodetic& g : {Geodetic{deg_to_rad(26.53), deg_to_rad(53.98), 5.0}, Geodetic{deg_to_rad(-71.2), deg_to_rad(-179.9), 40.0},
+                            Geodetic{deg_to_rad(89.99), deg_to_rad(10.0), -20.0}}) {
+    const Eigen::Vector3d x = ecef_from_geodetic(g);
+    const LocalLevelFrame from_ecef(x), given(x, g);
+    EXPECT_EQ(given.origin_ecef_m(), x);
+    EXPECT_EQ(given.origin_geodetic().lat_rad, g.lat_rad);
+    EXPECT_EQ(given.origin_geodetic().lon_rad, g.lon_rad);
+    EXPECT_EQ(given.origin_geodetic().height_m, g.height_m);
+    EXPECT_LT((given.ll_from_ecef() - from_ecef.ll_from_ecef()).norm(), 1e-14);
+  }
+}
+
 TEST(LocalLevel, FrameTiltsWithDistanceTravelled) {
   // The normal turns by about 1/R rad per metre: 10 km north is ~5.4' of tilt. A frame fixed at
   // the start would see a level 15 m baseline at the far end tilted by that angle.

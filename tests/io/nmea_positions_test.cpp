@@ -82,6 +82,7 @@ TEST(NmeaPositions, GgaExamples) {
     EXPECT_EQ(r.quality, v.quality) << v.time;
     EXPECT_EQ(r.satellites, v.satellites) << v.time;
     EXPECT_EQ(r.line, 1u);
+    testing::expect_geodetic_kept(r, v.lat_deg, v.lon_deg, v.height_m);
     // An empty geoid separation (vector 2) leaves the height above the geoid, and says so.
     EXPECT_EQ(log.heights_above_geoid, v.index == 2) << v.time;
   }

@@ -42,6 +42,7 @@ TEST(PositionCsv, LlhWithEnuSds) {
   const PositionRecord& r = log.records[0];
   EXPECT_EQ(r.time, Time::from_gps_week_tow(2320, 116400.0));
   EXPECT_LT((r.ecef_m - reference_ecef(35.134699011, 136.977575483, 104.8619)).norm(), 1e-4);
+  testing::expect_geodetic_kept(r, 35.134699011, 136.977575483, 104.8619);
   const Eigen::Matrix3d enu = enu_covariance(r.cov_ecef_m2, 35.134699011, 136.977575483);
   EXPECT_NEAR(enu(0, 0), 0.0024 * 0.0024, 1e-15);
   EXPECT_NEAR(enu(1, 1), 0.0030 * 0.0030, 1e-15);
@@ -65,6 +66,7 @@ TEST(PositionCsv, XyzOnUtcWithEcefSds) {
             Eigen::Vector3d(0.0043 * 0.0043, 0.0047 * 0.0047, 0.0035 * 0.0035).asDiagonal().toDenseMatrix());
   EXPECT_EQ(log.records[0].quality, PositionQuality::fixed);  // no quality column
   EXPECT_EQ(log.records[0].satellites, -1);
+  EXPECT_FALSE(log.records[0].geodetic.has_value());  // read as ECEF
 }
 
 TEST(PositionCsv, SdColumnsMayBeAbsentOnlyWithAnAssumedSigma) {
@@ -78,6 +80,7 @@ TEST(PositionCsv, SdColumnsMayBeAbsentOnlyWithAnAssumedSigma) {
   ASSERT_EQ(log.records.size(), 1u);
   const Eigen::Matrix3d c = log.records[0].cov_ecef_m2;
   EXPECT_LT((c - 4e-4 * Eigen::Matrix3d::Identity()).norm(), 1e-15);
+  testing::expect_geodetic_kept(log.records[0], 35.1, 136.9, 100.0);  // with its ECEF covariance
 }
 
 TEST(PositionCsv, HeaderErrorsAreAtTheHeaderLine) {

@@ -46,6 +46,16 @@ inline Eigen::Vector3d reference_ecef(double lat_deg, double lon_deg, double hei
   return x;
 }
 
+/// A record read as latitude, longitude and height keeps them (degrees and metres as printed,
+/// converted to radians), and its ECEF point is theirs.
+inline void expect_geodetic_kept(const io::PositionRecord& r, double lat_deg, double lon_deg, double height_m) {
+  ASSERT_TRUE(r.geodetic.has_value());
+  EXPECT_NEAR(r.geodetic->lat_rad * 180.0 / 3.14159265358979323846, lat_deg, 1e-12);
+  EXPECT_NEAR(r.geodetic->lon_rad * 180.0 / 3.14159265358979323846, lon_deg, 1e-12);
+  EXPECT_NEAR(r.geodetic->height_m, height_m, 1e-9);
+  EXPECT_EQ(r.ecef_m, geodesy::ecef_from_geodetic(*r.geodetic));
+}
+
 /// Independent reference: GeographicLib's rotation M taking local ENU vectors at (lat, lon) to
 /// ECEF (v_ecef = M v_enu).
 inline Eigen::Matrix3d reference_ecef_from_enu(double lat_deg, double lon_deg) {

@@ -16,6 +16,7 @@ namespace attcal::io {
 namespace {
 
 using testing::enu_covariance;
+using testing::expect_geodetic_kept;
 using testing::example_text;
 using testing::reference_ecef;
 using testing::reference_ecef_from_enu;
@@ -55,6 +56,7 @@ TEST(RtklibPos, LlhCalendarGpstExample) {
   EXPECT_LT((r.ecef_m - reference_ecef(40.097025378, -105.147247371, 1578.8456)).norm(), kPositionTolM);
   EXPECT_EQ(r.quality, PositionQuality::floating);
   EXPECT_EQ(r.satellites, 11);
+  expect_geodetic_kept(r, 40.097025378, -105.147247371, 1578.8456);
 
   // sdn sde sdu sdne sdeu sdun = 1.4193 1.3913 2.9108 -0.4639 0.9795 -1.1219, in ENU at the fix.
   const Eigen::Matrix3d enu = enu_covariance(r.cov_ecef_m2, 40.097025378, -105.147247371);
@@ -93,6 +95,7 @@ TEST(RtklibPos, XyzExampleKeepsEcefCovariance) {
   const PositionRecord& r = log.records[0];
   EXPECT_EQ(r.ecef_m, Eigen::Vector3d(-492867.5990, 5551484.5322, 3092902.6159));
   EXPECT_EQ(r.time, Time::from_gps_week_tow(2422, 61218.0));
+  EXPECT_FALSE(r.geodetic.has_value());  // read as ECEF
   Eigen::Matrix3d printed;  // sdx sdy sdz sdxy sdyz sdzx = 2.2699 4.4585 3.1955 -1.8559 3.0407 -2.2454
   printed << 2.2699 * 2.2699, -1.8559 * 1.8559, -2.2454 * 2.2454,  //
       -1.8559 * 1.8559, 4.4585 * 4.4585, 3.0407 * 3.0407,          //

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include <random>
 
 #include "attcal/attitude/gauss_helmert.hpp"
@@ -102,6 +104,38 @@ TEST(AttitudeRun, PerEpochLocalLevelFrameHasNoBiasOverTenKilometres) {
   ASSERT_TRUE(wrong.ok());
   const Eigen::Matrix3d r_true = attitude::rotation_ll_to_bf(attitude::to_paper(t.truth.back()));
   EXPECT_GT(rad_to_arcsec(attitude::rotation_angle_between(attitude::rotation_ll_to_bf(wrong.angles), r_true)), 300.0);
+}
+
+TEST(AttitudeRun, EpochObservationsAreInTheFrameOfTheCoordinatesAntennaOneWasReadAs) {
+  // A record read as latitude, longitude and height keeps them, and its local-level frame is
+  // theirs: with antenna 1's own coordinates (those GeographicLib gives back from its ECEF
+  // point) the observations are those without; with the coordinates of another place, the
+  // baselines are resolved in that place's frame, and that place is what antenna1 reports.
+  const Track t = make_track(200.0, 2, 0.0, 3);
+  std::vector<io::PositionRecord> records;
+  for (const auto& log : t.logs) records.push_back(log.records.back());
+  const auto observations = [&](const std::optional<geodesy::Geodetic>& antenna1, geodesy::Geodetic* reported) {
+    std::vector<io::PositionRecord> r = records;
+    r[0].geodetic = antenna1;
+    std::vector<const io::PositionRecord*> p;
+    for (const io::PositionRecord& x : r) p.push_back(&x);
+    return epoch_observations(p, kTable1, 0.001, io::BaselineCovariance::correlated, reported);
+  };
+  const attitude::EpochObservations plain = observations(std::nullopt, nullptr);
+  const attitude::EpochObservations own = observations(geodesy::geodetic_from_ecef(records[0].ecef_m), nullptr);
+  EXPECT_EQ(own.ll_m, plain.ll_m);
+  EXPECT_EQ(own.cov_ll_m2, plain.cov_ll_m2);
+  const geodesy::Geodetic other{deg_to_rad(-33.0), deg_to_rad(151.0), 10.0};
+  geodesy::Geodetic reported;
+  const attitude::EpochObservations moved = observations(other, &reported);
+  EXPECT_EQ(reported.lat_rad, other.lat_rad);
+  EXPECT_EQ(reported.lon_rad, other.lon_rad);
+  const Eigen::Matrix3d r_other = geodesy::enu_from_ecef(other.lat_rad, other.lon_rad);
+  for (Eigen::Index i = 0; i < moved.ll_m.cols(); ++i) {
+    const Eigen::Vector3d baseline_ecef = records[static_cast<std::size_t>(i) + 1].ecef_m - records[0].ecef_m;
+    EXPECT_LT((moved.ll_m.col(i) - r_other * baseline_ecef).norm(), 1e-9) << i;
+    EXPECT_GT((moved.ll_m.col(i) - plain.ll_m.col(i)).norm(), 1.0) << i;
+  }
 }
 
 // Per-antenna position errors make the baselines correlate through antenna 1. With that

@@ -62,6 +62,29 @@ TEST(VesselSpeed, AStraightTrackComesBackAtItsSpeed) {
   }
 }
 
+TEST(VesselSpeed, TheHorizontalIsThatOfTheCoordinatesARecordWasReadAs) {
+  // Records read as latitude, longitude and height carry them: the ENU frame comes from them, not
+  // from converting the ECEF point back. Their own coordinates (those GeographicLib gives back,
+  // as without them) give the same speeds; coordinates of another place, that place's horizontal.
+  io::PositionLog own = track(1000), elsewhere = track(1000);
+  for (io::PositionRecord& r : own.records) r.geodetic = geodesy::geodetic_from_ecef(r.ecef_m);
+  const geodesy::Geodetic equator{0.0, 0.0, 0.0};
+  for (io::PositionRecord& r : elsewhere.records) r.geodetic = equator;
+  const io::PositionLog plain = track(1000);
+  const std::vector<Time> epochs = epochs_of(plain);
+  const std::vector<double> v_plain = vessel_speed_mps(plain, epochs, 0.005, io::PositionQuality::fixed);
+  const std::vector<double> v_own = vessel_speed_mps(own, epochs, 0.005, io::PositionQuality::fixed);
+  const std::vector<double> v_elsewhere = vessel_speed_mps(elsewhere, epochs, 0.005, io::PositionQuality::fixed);
+  const Eigen::Matrix3d enu_at_equator = geodesy::enu_from_ecef(0.0, 0.0);
+  for (std::size_t i = 1; i + 1 < epochs.size(); ++i) {
+    EXPECT_EQ(v_own[i], v_plain[i]) << i;
+    const Eigen::Vector3d step = plain.records[i + 1].ecef_m - plain.records[i - 1].ecef_m;
+    const double expected = (enu_at_equator * step).head<2>().norm() / 0.2;
+    EXPECT_NEAR(v_elsewhere[i], expected, 1e-9) << i;
+    EXPECT_GT(std::abs(v_elsewhere[i] - kSpeedMps), 0.1) << i;  // the frames differ enough to tell
+  }
+}
+
 TEST(VesselSpeed, NoSpeedNextToAGapOrAwayFromTheRecords) {
   const io::PositionLog log = track(100);
   std::vector<Time> epochs = epochs_of(log);
@@ -89,7 +112,7 @@ TEST(VesselSpeed, StreamedInTimeOrderGivesTheWholeLogsSpeeds) {
   for (const io::PositionRecord& r : log.records) {
     // Epochs are known once a record after them has been read, as in a streamed run.
     while (e < epochs.size() && earlier(epochs[e], r.time)) streamed.add_epoch(epochs[e++]);
-    if (r.quality == io::PositionQuality::fixed) streamed.add_record(r.time, r.ecef_m);
+    if (r.quality == io::PositionQuality::fixed) streamed.add_record(r);
   }
   while (e < epochs.size()) streamed.add_epoch(epochs[e++]);
   const std::vector<double> v = streamed.finish();

@@ -18,6 +18,17 @@ struct Geodetic {
 /// ECEF (WGS84, metres) of a geodetic position.
 Eigen::Vector3d ecef_from_geodetic(const Geodetic& g);
 
+/// A geodetic position's ECEF point (WGS84, metres) and the rotation from its local
+/// east-north-up frame into ECEF (v_ecef = ecef_from_enu v_enu: enu_from_ecef's transpose).
+struct EcefAndEnu {
+  Eigen::Vector3d ecef_m;
+  Eigen::Matrix3d ecef_from_enu;
+};
+
+/// Both from one evaluation of the position's sines and cosines (GeographicLib's Forward with its
+/// rotation): the ECEF point is ecef_from_geodetic's.
+EcefAndEnu ecef_and_enu_from_geodetic(const Geodetic& g);
+
 /// Geodetic position of an ECEF point (WGS84, metres).
 Geodetic geodetic_from_ecef(const Eigen::Vector3d& ecef_m);
 

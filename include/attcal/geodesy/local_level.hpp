@@ -16,6 +16,9 @@ class LocalLevelFrame {
  public:
   /// The LL frame with its origin at an ECEF point (metres).
   explicit LocalLevelFrame(const Eigen::Vector3d& origin_ecef_m);
+  /// The same where the origin's geodetic coordinates are known (a position read as latitude,
+  /// longitude and height, origin_ecef_m computed from them): no conversion back from ECEF.
+  LocalLevelFrame(const Eigen::Vector3d& origin_ecef_m, const Geodetic& origin);
 
   const Eigen::Vector3d& origin_ecef_m() const { return origin_; }
   const Geodetic& origin_geodetic() const { return origin_geo_; }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "attcal/core/tally.hpp"
+#include "attcal/geodesy/geodetic.hpp"
 #include "attcal/time/time.hpp"
 
 namespace attcal::io {
@@ -29,6 +30,9 @@ struct PositionRecord {
   PositionQuality quality = PositionQuality::single;
   int satellites = -1;          ///< -1 when the source does not say
   std::size_t line = 0;         ///< 1-based line in the source file
+  /// The latitude, longitude and height ecef_m was computed from, where the source gave them
+  /// (RTKLIB llh, NMEA GGA, CSV lat/lon): the local-level frame there needs no conversion back.
+  std::optional<geodesy::Geodetic> geodetic;
 };
 
 struct PositionLog {

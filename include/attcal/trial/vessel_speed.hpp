@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <deque>
 #include <limits>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -32,8 +33,8 @@ class VesselSpeed {
   explicit VesselSpeed(double max_time_offset_s) : max_time_offset_s_(max_time_offset_s) {}
 
   /// The next of antenna 1's records of the quality asked for: GPST, in time order (equal times
-  /// in file order); ECEF metres.
-  void add_record(const Time& time, const Eigen::Vector3d& ecef_m);
+  /// in file order). Its ENU frame from the geodetic coordinates it was read as, where it has them.
+  void add_record(const io::PositionRecord& r);
   /// The next epoch (GPST, increasing times).
   void add_epoch(const Time& time);
   /// Room for `epochs` epochs and as many records (no effect on the result).
@@ -48,6 +49,7 @@ class VesselSpeed {
   struct Record {
     Time time;
     Eigen::Vector3d ecef_m;
+    std::optional<geodesy::Geodetic> geodetic;  // as read, where the record has it
   };
   // An epoch's speed before the median spacing is known: NaN without a record near the epoch
   // with a neighbour each side at a positive step, else the speed and the wider of the steps.
