@@ -6,6 +6,6 @@ add_custom_target(attcal_revision
   BYPRODUCTS ${version_header}
   COMMENT "Version header")
 
-attcal_module(core SOURCES chi_square.cpp error.cpp fixed_decimal.cpp tally.cpp version.cpp PRIVATE_DEPS fmt::fmt)
+attcal_module(core SOURCES chi_square.cpp error.cpp fixed_decimal.cpp tally.cpp version.cpp)
 add_dependencies(attcal_core attcal_revision)
 target_include_directories(attcal_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

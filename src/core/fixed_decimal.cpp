@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "attcal/core/fixed_decimal.hpp"
 
-#include <fmt/format.h>
-
-#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <cstdint>
 #include <system_error>
 
@@ -15,24 +14,50 @@ constexpr int kMaxDecimals = 15;
 constexpr double kPow10[kMaxDecimals + 1] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                              1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};  // exact
 
-// The text of q / 10^D with D decimals (q < 2^52), a minus sign first where `negative`: the
-// whole part's digits, then those of 10^D + the remainder less its leading 1 (the decimals with
-// their leading zeros). D is a constant, so that the divisions are multiplications.
+// "00", "01", ..., "99": two digits at a time.
+constexpr std::array<char, 200> kDigitPairs = [] {
+  std::array<char, 200> t{};
+  for (int i = 0; i < 100; ++i) {
+    t[static_cast<std::size_t>(2 * i)] = static_cast<char>('0' + i / 10);
+    t[static_cast<std::size_t>(2 * i + 1)] = static_cast<char>('0' + i % 10);
+  }
+  return t;
+}();
+
+// Two digits of n < 100 ending at p, which moves back past them.
+inline void put_pair(char*& p, std::uint64_t n) {
+  p -= 2;
+  std::memcpy(p, kDigitPairs.data() + 2 * n, 2);
+}
+
+// The text of q / 10^D with D decimals (q < 2^52), a minus sign first where `negative`, written
+// from its end back in place. D is a constant, so that the divisions are multiplications.
 template <int D>
 std::to_chars_result write_fixed(char* first, char* last, bool negative, std::uint64_t q) {
   constexpr auto unit = static_cast<std::uint64_t>(kPow10[D]);
-  const fmt::format_int whole(q / unit);
-  const std::ptrdiff_t size = (negative ? 1 : 0) + static_cast<std::ptrdiff_t>(whole.size()) + (D > 0 ? 1 + D : 0);
+  std::uint64_t whole = q / unit, decimals = q % unit;
+  std::ptrdiff_t whole_digits = 1;
+  for (std::uint64_t power = 10; whole_digits < 16 && whole >= power; power *= 10) ++whole_digits;
+  const std::ptrdiff_t size = (negative ? 1 : 0) + whole_digits + (D > 0 ? 1 + D : 0);
   if (last - first < size) return {last, std::errc::value_too_large};
-  char* out = first;
-  if (negative) *out++ = '-';
-  out = std::copy_n(whole.data(), whole.size(), out);
-  if constexpr (D > 0) {
-    const fmt::format_int decimals(unit + q % unit);
-    *out++ = '.';
-    out = std::copy_n(decimals.data() + 1, D, out);
+  char* p = first + size;
+  for (int i = 0; i + 1 < D; i += 2) {
+    put_pair(p, decimals % 100);
+    decimals /= 100;
   }
-  return {out, std::errc()};
+  if constexpr (D % 2 == 1) *--p = static_cast<char>('0' + decimals);
+  if constexpr (D > 0) *--p = '.';
+  while (whole >= 100) {
+    put_pair(p, whole % 100);
+    whole /= 100;
+  }
+  if (whole >= 10) {
+    put_pair(p, whole);
+  } else {
+    *--p = static_cast<char>('0' + whole);
+  }
+  if (negative) *--p = '-';
+  return {first + size, std::errc()};
 }
 
 }  // namespace
