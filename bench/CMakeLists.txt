@@ -11,7 +11,7 @@ endfunction()
 
 attcal_benchmark(attitude_bench SOURCES attitude_bench.cpp LIBS attcal::attitude)
 attcal_benchmark(sensor_bench SOURCES sensor_bench.cpp LIBS attcal::io)
-attcal_benchmark(io_bench SOURCES io_bench.cpp LIBS attcal::io)
+attcal_benchmark(io_bench SOURCES io_bench.cpp LIBS attcal::io attcal_allocator)
 attcal_benchmark(alignment_bench SOURCES alignment_bench.cpp LIBS attcal::calibration)
 attcal_benchmark(diagnostics_bench SOURCES diagnostics_bench.cpp LIBS attcal::calibration)
 attcal_benchmark(text_bench SOURCES text_bench.cpp LIBS attcal::core)

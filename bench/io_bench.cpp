@@ -2,7 +2,10 @@
 // Reading speed of antenna-position files (floor: 1 M RTKLIB .pos lines/s per core, llh -> ECEF
 // and the covariance rotation included). The texts are generated in memory: 200 000 epochs of a
 // vessel antenna at 10 Hz near 35 N 137 E, written as RTKLIB writes them (outpos/outecef/outenu
-// formats), with realistic signed-square-root sd columns. items/s = data lines/s.
+// formats), with realistic signed-square-root sd columns. items/s = data lines/s. Linked with the
+// attcal executable's allocator (cmake/AttcalAllocator.cmake): with glibc's malloc the whole
+// log's records of each iteration (about 30 MB) come from fresh pages once they pass its mmap
+// threshold, and page faults are then most of what a reader's number measures.
 
 #include <benchmark/benchmark.h>
 
