@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <charconv>
+#include <cstdint>
 #include <random>
 #include <vector>
 

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # attcal_allocator: what the programs that run whole field checks (the attcal executable and
-# bench/trial_phases) link to allocate with. A 24 h trial makes some 20 million allocations and
+# bench/trial_phases), and the readers' benchmark (bench/io_bench), link to allocate with. A 24 h trial makes some 20 million allocations and
 # first-touches about 1.5 GB of pages; with gperftools' tcmalloc (Debian's libgoogle-perftools-dev)
 # it runs about 15 % faster end to end than with glibc's malloc, for a few per cent more peak
 # memory (bench/README.md, "The allocator, and the lag sums by FFT"). The library itself never chooses an allocator: a

@@ -100,7 +100,8 @@ inline void check_tally_lines(const RejectionTally& tally, std::size_t lines) {
 /// position_record.hpp and position_log_builder.hpp: data_lines == records + rejected, every
 /// record's line in the text, its ECEF radius within 100 km of the ellipsoid's radii, its
 /// covariance finite, symmetric and with every eigenvalue >= sigma_floor_m^2 (less the
-/// eigensolver's backward error, a few eps times the largest eigenvalue).
+/// eigensolver's backward error, a few eps times the largest eigenvalue), and where it keeps the
+/// coordinates it was read as, those in range and its ECEF point theirs.
 inline void check_position_log(const io::PositionLog& log, std::string_view text, const io::PositionReadOptions& o) {
   const std::size_t lines = count_lines(text);
   check(log.data_lines == log.records.size() + log.rejected.total(), "data_lines == records + rejected");
@@ -123,6 +124,12 @@ inline void check_position_log(const io::PositionLog& log, std::string_view text
     const double tolerance = 64 * std::numeric_limits<double>::epsilon() * std::abs(ev.maxCoeff());
     check(ev.minCoeff() >= floor_m2 - tolerance, "a record's covariance eigenvalues are >= the floor");
     check(r.satellites >= -1, "a record's satellite count is -1 (unknown) or a count");
+    if (r.geodetic) {
+      check(std::abs(r.geodetic->lat_rad) <= 0.5 * 3.14159265358979323846 * (1 + 1e-15) &&
+                std::abs(r.geodetic->lon_rad) <= 3.14159265358979323846 * (1 + 1e-15),
+            "a record's latitude and longitude are in range");
+      check(r.ecef_m == geodesy::ecef_from_geodetic(*r.geodetic), "a record's position is that of its coordinates");
+    }
   }
 }
 

@@ -33,15 +33,17 @@
 ///     lives in its angles, very unequal between heading and pitch/roll. Jacobians analytic
 ///     (angle_jacobian below). The estimate is where the weighted score vanishes,
 ///         g = sum_a w_a b_a = 0,   b_a = sum_k J_{a,k}^T r_{a,k},   A_a = sum_k J_{a,k}^T J_{a,k},
-///     the stationary point of the profile log-likelihood L = sum_a (n_a / 2) ln ss_a (the
-///     per-angle variances maximised out), whose gradient is -g. Re-weighted Gauss-Newton steps
+///     the stationary point of L = sum_a (n_a / 2) ln ss_a, the negative profile log-likelihood
+///     (the per-angle variances maximised out; minimised), whose gradient is -g. Re-weighted Gauss-Newton steps
 ///     H^-1 g, H = sum_a w_a A_a, converge to it only linearly (the weights move with R_hat: on a
 ///     24 h trial each step is 0.06 of the one before). The steps are Newton's on L instead,
 ///     with the Gauss-Newton approximation 2 A_a of each ss_a's Hessian:
 ///         delta = H_L^-1 g,   H_L = H - sum_a (2 w_a^2 / n_a) b_a b_a^T,
-///     the rank-one terms being the weights' own derivatives; quadratic near the estimate (3
-///     steps and a check from the chordal mean on a 24 h trial, against 7). Where H_L is not
-///     positive definite (far from it) the step is H^-1 g. Stops when |delta| < 1e-10 rad
+///     the rank-one terms being the weights' own derivatives. What is left is the Gauss-Newton
+///     approximation's (the residuals' curvature), so each step is a small fraction of the one
+///     before (24 h trial: 8.9e-4, 6.5e-6, 1.9e-9, then 5e-14 rad, not taken: 4 linearisations
+///     against 7 and a final one). Where H_L is not positive definite (far from the estimate)
+///     the step is H^-1 g; no step is damped. Stops when |delta| < 1e-10 rad
 ///     (2e-5 arcsec, a thousandth of the smallest standard deviation a trial's thousands of
 ///     epochs give), that step not taken, or after 20 linearisations.
 ///  3. Covariance: the HAC (Newey-West) sandwich H^-1 S H^-1, H = sum_k J_k^T W J_k, S from

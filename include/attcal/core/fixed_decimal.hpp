@@ -13,8 +13,9 @@ namespace attcal {
 /// Writes v with `decimals` decimals (0 to 15) into [first, last), std::to_chars' contract: on
 /// success the end of the text and std::errc(), otherwise last and errc::value_too_large.
 /// Where |v| 10^decimals < 2^52 (every angle and uncertainty a table prints) the rounding is
-/// decided in integers, about a fifth of std::to_chars' time; larger values, infinities and
-/// NaN go to std::to_chars.
+/// decided exactly from the product v 10^decimals and its error (fma) and the digits written
+/// from an integer, in about half std::to_chars' time; larger values, infinities and NaN go to
+/// std::to_chars.
 std::to_chars_result to_chars_fixed(char* first, char* last, double v, int decimals);
 
 }  // namespace attcal

@@ -32,6 +32,7 @@ struct PositionRecord {
   std::size_t line = 0;         ///< 1-based line in the source file
   /// The latitude, longitude and height ecef_m was computed from, where the source gave them
   /// (RTKLIB llh, NMEA GGA, CSV lat/lon): the local-level frame there needs no conversion back.
+  /// Code that moves ecef_m resets it.
   std::optional<geodesy::Geodetic> geodetic;
 };
 
