@@ -224,14 +224,16 @@ MisalignmentEstimate estimate_misalignment(std::span<const attitude::MarineAttit
       est.why = "the rotation is not observable from these epochs (no heading and no motion?)";
       return est;
     }
-    // Newton's step on L = sum_a (n_a / 2) ln ss_a (misalignment.hpp): its Hessian
-    // H - sum_a (2 w_a^2 / n_a) b_a b_a^T where that is positive definite; H's step otherwise.
+    // Newton's step on L = sum_a (n_a / 2) ln ss_a (misalignment.hpp), with its Hessian
+    // H_L = H - sum_a (2 w_a^2 / n_a) b_a b_a^T, where H_L >= H / 2 (H_L - H / 2 positive
+    // definite): then H_L^-1 <= 2 H^-1 and H <= 2 H_L, so |delta|_H <= 2 |H^-1 g|_H, at most twice
+    // the re-weighted step in H's metric. H's step otherwise.
     Eigen::Matrix3d newton = h;
     for (int a = 0; a < 3; ++a) {
       if (weight[a] != 0.0) newton -= (2.0 * weight[a] * weight[a] / last.count[a]) * last.jr[a] * last.jr[a].transpose();
     }
-    const Eigen::LLT<Eigen::Matrix3d> llt(newton);
-    const Eigen::Vector3d delta = llt.info() == Eigen::Success ? Eigen::Vector3d(llt.solve(g)) : Eigen::Vector3d(lu.solve(g));
+    const bool bounded = Eigen::LLT<Eigen::Matrix3d>(newton - 0.5 * h).info() == Eigen::Success;
+    const Eigen::Vector3d delta = bounded ? Eigen::Vector3d(newton.llt().solve(g)) : Eigen::Vector3d(lu.solve(g));
     if (delta.norm() < kTolerance || est.iterations == kMaxIterations) break;
     r_hat = so3_exp(delta) * r_hat;
   }

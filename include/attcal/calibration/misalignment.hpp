@@ -42,8 +42,10 @@
 ///     the rank-one terms being the weights' own derivatives. What is left is the Gauss-Newton
 ///     approximation's (the residuals' curvature), so each step is a small fraction of the one
 ///     before (24 h trial: 8.9e-4, 6.5e-6, 1.9e-9, then 5e-14 rad, not taken: 4 linearisations
-///     against 7 and a final one). Where H_L is not positive definite (far from the estimate)
-///     the step is H^-1 g; no step is damped. Stops when |delta| < 1e-10 rad
+///     against 7 and a final one). The Newton step is taken where H_L >= H / 2, which bounds it
+///     by twice the re-weighted step H^-1 g in H's metric (H_L - H / 2 keeps 0.34 to 0.50 of H's
+///     smallest eigenvalue in the trials and tests here); the step is H^-1 g otherwise (the
+///     weights too entangled with the rotation, or far from the estimate). No step is damped. Stops when |delta| < 1e-10 rad
 ///     (2e-5 arcsec, a thousandth of the smallest standard deviation a trial's thousands of
 ///     epochs give), that step not taken, or after 20 linearisations.
 ///  3. Covariance: the HAC (Newey-West) sandwich H^-1 S H^-1, H = sum_k J_k^T W J_k, S from
