@@ -19,6 +19,7 @@
 #include <string>
 #include <string_view>
 
+#include "attcal/core/angle.hpp"
 #include "attcal/core/error.hpp"
 #include "attcal/io/nmea_sentence.hpp"
 #include "attcal/io/position_record.hpp"
@@ -125,8 +126,7 @@ inline void check_position_log(const io::PositionLog& log, std::string_view text
     check(ev.minCoeff() >= floor_m2 - tolerance, "a record's covariance eigenvalues are >= the floor");
     check(r.satellites >= -1, "a record's satellite count is -1 (unknown) or a count");
     if (r.geodetic) {
-      check(std::abs(r.geodetic->lat_rad) <= 0.5 * 3.14159265358979323846 * (1 + 1e-15) &&
-                std::abs(r.geodetic->lon_rad) <= 3.14159265358979323846 * (1 + 1e-15),
+      check(std::abs(r.geodetic->lat_rad) <= 0.5 * kPi * (1 + 1e-15) && std::abs(r.geodetic->lon_rad) <= kPi * (1 + 1e-15),
             "a record's latitude and longitude are in range");
       check(r.ecef_m == geodesy::ecef_from_geodetic(*r.geodetic), "a record's position is that of its coordinates");
     }

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <cstdint>
 #include <system_error>
+#include <utility>
 
 namespace attcal {
 namespace {
@@ -33,7 +34,7 @@ inline void put_pair(char*& p, std::uint64_t n) {
 
 // The text of q / 10^D with D decimals (q < 2^52), a minus sign first where `negative`, written
 // from its end back in place. D is a constant, so that the divisions are multiplications.
-template <int D>
+template <std::size_t D>
 std::to_chars_result write_fixed(char* first, char* last, bool negative, std::uint64_t q) {
   constexpr auto unit = static_cast<std::uint64_t>(kPow10[D]);
   std::uint64_t whole = q / unit, decimals = q % unit;
@@ -42,7 +43,7 @@ std::to_chars_result write_fixed(char* first, char* last, bool negative, std::ui
   const std::ptrdiff_t size = (negative ? 1 : 0) + whole_digits + (D > 0 ? 1 + D : 0);
   if (last - first < size) return {last, std::errc::value_too_large};
   char* p = first + size;
-  for (int i = 0; i + 1 < D; i += 2) {
+  for (std::size_t i = 0; i + 1 < D; i += 2) {
     put_pair(p, decimals % 100);
     decimals /= 100;
   }
@@ -60,6 +61,13 @@ std::to_chars_result write_fixed(char* first, char* last, bool negative, std::ui
   if (negative) *--p = '-';
   return {first + size, std::errc()};
 }
+
+// write_fixed<0> ... write_fixed<kMaxDecimals>, by the number of decimals.
+template <std::size_t... D>
+constexpr auto writers(std::index_sequence<D...>) {
+  return std::array{&write_fixed<D>...};
+}
+constexpr auto kWriters = writers(std::make_index_sequence<kMaxDecimals + 1>());
 
 }  // namespace
 
@@ -81,24 +89,7 @@ std::to_chars_result to_chars_fixed(char* first, char* last, double v, int decim
     const double above_half = f - 0.5;
     if (above_half > -e || (above_half == -e && (q & 1U) != 0)) ++q;
   }
-  switch (decimals) {
-    case 0: return write_fixed<0>(first, last, std::signbit(v), q);
-    case 1: return write_fixed<1>(first, last, std::signbit(v), q);
-    case 2: return write_fixed<2>(first, last, std::signbit(v), q);
-    case 3: return write_fixed<3>(first, last, std::signbit(v), q);
-    case 4: return write_fixed<4>(first, last, std::signbit(v), q);
-    case 5: return write_fixed<5>(first, last, std::signbit(v), q);
-    case 6: return write_fixed<6>(first, last, std::signbit(v), q);
-    case 7: return write_fixed<7>(first, last, std::signbit(v), q);
-    case 8: return write_fixed<8>(first, last, std::signbit(v), q);
-    case 9: return write_fixed<9>(first, last, std::signbit(v), q);
-    case 10: return write_fixed<10>(first, last, std::signbit(v), q);
-    case 11: return write_fixed<11>(first, last, std::signbit(v), q);
-    case 12: return write_fixed<12>(first, last, std::signbit(v), q);
-    case 13: return write_fixed<13>(first, last, std::signbit(v), q);
-    case 14: return write_fixed<14>(first, last, std::signbit(v), q);
-    default: return write_fixed<15>(first, last, std::signbit(v), q);
-  }
+  return kWriters[static_cast<std::size_t>(decimals)](first, last, std::signbit(v), q);
 }
 
 }  // namespace attcal

@@ -74,19 +74,16 @@ void PositionLogBuilder::push(const Time& gpst, const Eigen::Vector3d& ecef_m, c
 
 void PositionLogBuilder::add(const Time& gpst, const Eigen::Vector3d& ecef_m, Eigen::Matrix3d cov,
                              const Eigen::Matrix3d& ecef_from_frame, PositionQuality quality, int satellites,
-                             std::size_t line) {
+                             std::size_t line, const std::optional<geodesy::Geodetic>& geodetic) {
   if (!condition(ecef_m, cov, line)) return;
   const Eigen::Matrix3d rotated = ecef_from_frame * cov * ecef_from_frame.transpose();
-  push(gpst, ecef_m, 0.5 * (rotated + rotated.transpose()), quality, satellites, line);
+  push(gpst, ecef_m, 0.5 * (rotated + rotated.transpose()), quality, satellites, line, geodetic);
 }
 
 void PositionLogBuilder::add_geodetic(const Time& gpst, const geodesy::Geodetic& position, const Eigen::Matrix3d& cov_enu,
                                       PositionQuality quality, int satellites, std::size_t line) {
   const geodesy::EcefAndEnu at = geodesy::ecef_and_enu_from_geodetic(position);
-  Eigen::Matrix3d cov = cov_enu;
-  if (!condition(at.ecef_m, cov, line)) return;
-  const Eigen::Matrix3d rotated = at.ecef_from_enu * cov * at.ecef_from_enu.transpose();
-  push(gpst, at.ecef_m, 0.5 * (rotated + rotated.transpose()), quality, satellites, line, position);
+  add(gpst, at.ecef_m, cov_enu, at.ecef_from_enu, quality, satellites, line, position);
 }
 
 void PositionLogBuilder::add_ecef(const Time& gpst, const Eigen::Vector3d& ecef_m, Eigen::Matrix3d cov_ecef,

@@ -46,8 +46,10 @@ class PositionLogBuilder {
   /// under "position out of range", when the ECEF radius is more than 100 km from the ellipsoid's
   /// range of radii, and under "covariance out of range" when a term is not finite or exceeds
   /// 1e8 m^2 (a 10 km standard deviation). The rotated covariance is made exactly symmetric.
+  /// `geodetic`: what ecef_m was computed from, where the source gave it so.
   void add(const Time& gpst, const Eigen::Vector3d& ecef_m, Eigen::Matrix3d cov,
-           const Eigen::Matrix3d& ecef_from_frame, PositionQuality quality, int satellites, std::size_t line);
+           const Eigen::Matrix3d& ecef_from_frame, PositionQuality quality, int satellites, std::size_t line,
+           const std::optional<geodesy::Geodetic>& geodetic = std::nullopt);
 
   /// As add(), for a position given as latitude, longitude and height with its covariance in
   /// its own east-north-up frame: the ECEF point and that frame's rotation from one evaluation of
@@ -56,8 +58,7 @@ class PositionLogBuilder {
   void add_geodetic(const Time& gpst, const geodesy::Geodetic& position, const Eigen::Matrix3d& cov_enu,
                     PositionQuality quality, int satellites, std::size_t line);
 
-  /// As add(), with the covariance already in ECEF; `geodetic`: what ecef_m was computed from,
-  /// where the source gave it so.
+  /// As add(), with the covariance already in ECEF.
   void add_ecef(const Time& gpst, const Eigen::Vector3d& ecef_m, Eigen::Matrix3d cov_ecef,
                 PositionQuality quality, int satellites, std::size_t line,
                 const std::optional<geodesy::Geodetic>& geodetic = std::nullopt);
@@ -79,8 +80,7 @@ class PositionLogBuilder {
   // Plausibility and floor; false after rejecting the line.
   bool condition(const Eigen::Vector3d& ecef_m, Eigen::Matrix3d& cov, std::size_t line);
   void push(const Time& gpst, const Eigen::Vector3d& ecef_m, const Eigen::Matrix3d& cov_ecef,
-            PositionQuality quality, int satellites, std::size_t line,
-            const std::optional<geodesy::Geodetic>& geodetic = std::nullopt);
+            PositionQuality quality, int satellites, std::size_t line, const std::optional<geodesy::Geodetic>& geodetic);
 
   PositionLog log_;
   PositionReadOptions options_;

@@ -7,21 +7,13 @@
 #include "attcal/geodesy/local_level.hpp"
 
 namespace attcal::trial {
-namespace {
-
-// The local-level frame at a record: from the coordinates it was read as where it has them.
-geodesy::LocalLevelFrame frame_at(const io::PositionRecord& r) {
-  return r.geodetic ? geodesy::LocalLevelFrame(r.ecef_m, *r.geodetic) : geodesy::LocalLevelFrame(r.ecef_m);
-}
-
-}  // namespace
 
 attitude::EpochObservations epoch_observations(std::span<const io::PositionRecord* const> records,
                                                std::span<const Eigen::Vector3d> bf_m, double survey_sigma_m,
                                                io::BaselineCovariance model, geodesy::Geodetic* antenna1) {
   assert(records.size() == bf_m.size() && records.size() >= 1);
   const auto m = static_cast<Eigen::Index>(records.size() - 1);
-  const geodesy::LocalLevelFrame ll = frame_at(*records[0]);
+  const geodesy::LocalLevelFrame ll(records[0]->ecef_m, io::geodetic_of(*records[0]));
   if (antenna1 != nullptr) *antenna1 = ll.origin_geodetic();
   const Eigen::Matrix3d c1 = ll.covariance_to_ll(records[0]->cov_ecef_m2);
 
@@ -58,7 +50,7 @@ attitude::EpochObservations epoch_observations(const GnssEpoch& epoch, std::span
   }
 
   const auto m = static_cast<Eigen::Index>(use.size() - 1);
-  const geodesy::LocalLevelFrame ll = frame_at(*records[0]);
+  const geodesy::LocalLevelFrame ll(records[0]->ecef_m, io::geodetic_of(*records[0]));
   if (antenna1 != nullptr) *antenna1 = ll.origin_geodetic();
   const Eigen::MatrixXd& c = *epoch.baseline_covariance_ecef_m2;
   attitude::EpochObservations obs;

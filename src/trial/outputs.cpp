@@ -160,7 +160,7 @@ std::vector<report::TrackPoint> antenna1_track(const TrialRun& run) {
     const auto it = compared.find(r.time.ns());
     if (it == compared.end() || found[it->second]) continue;  // a duplicate in an epoch is not its record
     found[it->second] = true;
-    const Eigen::Vector2d p = detail::track_point(r.geodetic ? *r.geodetic : geodesy::geodetic_from_ecef(r.ecef_m));
+    const Eigen::Vector2d p = detail::track_point(io::geodetic_of(r));
     points[it->second] = {p[0], p[1]};
   }
   return points;

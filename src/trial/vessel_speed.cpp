@@ -11,7 +11,7 @@ namespace attcal::trial {
 
 void VesselSpeed::add_record(const io::PositionRecord& r) {
   if (records_ > 0) spacing_s_.push_back(seconds_between(r.time, window_.back().time));
-  window_.push_back({r.time, r.ecef_m, r.geodetic});
+  window_.push_back({r.time, r.ecef_m, io::geodetic_of(r)});
   ++records_;
   resolve(false);
 }
@@ -43,7 +43,7 @@ void VesselSpeed::resolve(bool last) {
         const double step_after_s = seconds_between(next.time, here.time);
         if (step_before_s > 0.0 && step_after_s > 0.0) {
           const double dt = seconds_between(next.time, prev.time);
-          const geodesy::Geodetic g = here.geodetic ? *here.geodetic : geodesy::geodetic_from_ecef(here.ecef_m);
+          const geodesy::Geodetic& g = here.geodetic;
           const Eigen::Vector3d v_enu = geodesy::enu_from_ecef(g.lat_rad, g.lon_rad) * (next.ecef_m - prev.ecef_m) / dt;
           c.speed_mps = v_enu.head<2>().norm();
           c.widest_step_s = std::max(step_before_s, step_after_s);

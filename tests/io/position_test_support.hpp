@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "attcal/core/angle.hpp"
 #include "attcal/io/position_record.hpp"
 #include "attcal/io/text_file.hpp"
 
@@ -50,8 +51,8 @@ inline Eigen::Vector3d reference_ecef(double lat_deg, double lon_deg, double hei
 /// converted to radians), and its ECEF point is theirs.
 inline void expect_geodetic_kept(const io::PositionRecord& r, double lat_deg, double lon_deg, double height_m) {
   ASSERT_TRUE(r.geodetic.has_value());
-  EXPECT_NEAR(r.geodetic->lat_rad * 180.0 / 3.14159265358979323846, lat_deg, 1e-12);
-  EXPECT_NEAR(r.geodetic->lon_rad * 180.0 / 3.14159265358979323846, lon_deg, 1e-12);
+  EXPECT_NEAR(rad_to_deg(r.geodetic->lat_rad), lat_deg, 1e-12);
+  EXPECT_NEAR(rad_to_deg(r.geodetic->lon_rad), lon_deg, 1e-12);
   EXPECT_NEAR(r.geodetic->height_m, height_m, 1e-9);
   EXPECT_EQ(r.ecef_m, geodesy::ecef_from_geodetic(*r.geodetic));
 }

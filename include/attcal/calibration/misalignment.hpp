@@ -34,9 +34,9 @@
 ///     (angle_jacobian below). The estimate is where the weighted score vanishes,
 ///         g = sum_a w_a b_a = 0,   b_a = sum_k J_{a,k}^T r_{a,k},   A_a = sum_k J_{a,k}^T J_{a,k},
 ///     the stationary point of L = sum_a (n_a / 2) ln ss_a, the negative profile log-likelihood
-///     (the per-angle variances maximised out; minimised), whose gradient is -g. Re-weighted Gauss-Newton steps
-///     H^-1 g, H = sum_a w_a A_a, converge to it only linearly (the weights move with R_hat: on a
-///     24 h trial each step is 0.06 of the one before). The steps are Newton's on L instead,
+///     (the per-angle variances maximised out; minimised), whose gradient is -g. Re-weighted
+///     Gauss-Newton steps H^-1 g, H = sum_a w_a A_a, converge to it only linearly (the weights
+///     move with R_hat: on a 24 h trial each step is 0.06 of the one before). The steps are Newton's on L instead,
 ///     with the Gauss-Newton approximation 2 A_a of each ss_a's Hessian:
 ///         delta = H_L^-1 g,   H_L = H - sum_a (2 w_a^2 / n_a) b_a b_a^T,
 ///     the rank-one terms being the weights' own derivatives. What is left is the Gauss-Newton
@@ -45,9 +45,10 @@
 ///     against 7 and a final one). The Newton step is taken where H_L >= H / 2, which bounds it
 ///     by twice the re-weighted step H^-1 g in H's metric (H_L - H / 2 keeps 0.34 to 0.50 of H's
 ///     smallest eigenvalue in the trials and tests here); the step is H^-1 g otherwise (the
-///     weights too entangled with the rotation, or far from the estimate). No step is damped. Stops when |delta| < 1e-10 rad
-///     (2e-5 arcsec, a thousandth of the smallest standard deviation a trial's thousands of
-///     epochs give), that step not taken, or after 20 linearisations.
+///     weights too entangled with the rotation, or far from the estimate). No step is damped.
+///     Stops when |delta| < 1e-10 rad (2e-5 arcsec, a thousandth of the smallest standard
+///     deviation a trial's thousands of epochs give), that step not taken, or after 20
+///     linearisations.
 ///  3. Covariance: the HAC (Newey-West) sandwich H^-1 S H^-1, H = sum_k J_k^T W J_k, S from
 ///     the scores g_k = J_k^T W r_k with Bartlett weights and bandwidth the largest Geyer
 ///     truncation lag of the three score components (autocorrelation.hpp); mapped from delta to

@@ -36,6 +36,11 @@ struct PositionRecord {
   std::optional<geodesy::Geodetic> geodetic;
 };
 
+/// A record's geodetic coordinates: those it was read as, else those of its ECEF point.
+inline geodesy::Geodetic geodetic_of(const PositionRecord& r) {
+  return r.geodetic ? *r.geodetic : geodesy::geodetic_from_ecef(r.ecef_m);
+}
+
 struct PositionLog {
   std::string source;                  ///< file name as given
   std::vector<PositionRecord> records; ///< in file order

@@ -15,7 +15,6 @@
 #include <cstddef>
 #include <deque>
 #include <limits>
-#include <optional>
 #include <span>
 #include <vector>
 
@@ -49,7 +48,7 @@ class VesselSpeed {
   struct Record {
     Time time;
     Eigen::Vector3d ecef_m;
-    std::optional<geodesy::Geodetic> geodetic;  // as read, where the record has it
+    geodesy::Geodetic geodetic;  // io::geodetic_of the record: its ENU frame
   };
   // An epoch's speed before the median spacing is known: NaN without a record near the epoch
   // with a neighbour each side at a positive step, else the speed and the wider of the steps.
